@@ -1,0 +1,45 @@
+// rbcvr: one tool, one subcommand per job (encode, render, compose, ...).
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <memory>
+
+#include "command.hpp"
+#include "error.hpp"
+
+namespace rbcvr::cli {
+std::vector<Command>& commands() {
+  static std::vector<Command> list;
+  return list;
+}
+}  // namespace rbcvr::cli
+
+int main(int argc, char** argv) {
+  using namespace rbcvr::cli;
+  CLI::App app{"rbcvr: Knittel's RBC volume rendering accelerator, modelled from float reference to RTL"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rbcvr 0.1");
+  auto& list = commands();
+  std::sort(list.begin(), list.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::function<int()> run;
+  for (auto& c : list) {
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    auto action = std::make_shared<std::function<int()>>();
+    *action = c.setup(*sub);
+    sub->callback([&run, action] { run = *action; });
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return run ? run() : 0;
+  } catch (const rbcvr::Error& e) {
+    std::fprintf(stderr, "rbcvr: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rbcvr: internal error: %s\n", e.what());
+    return 3;
+  }
+}

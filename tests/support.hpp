@@ -1,0 +1,23 @@
+// Shared fixtures for the suites: where the data lives, temporary directories,
+// the default scene and small helpers that several suites need.
+#pragma once
+#include <string>
+
+#include "rbc_format.hpp"
+
+namespace rbcvr::test {
+
+inline std::string data_path(const std::string& rel) { return std::string(RBCVR_TEST_DATA) + "/" + rel; }
+inline std::string vectors_dir(const std::string& frame) { return data_path("vectors/" + frame); }
+
+// A fresh empty directory under the build tree, unique to the calling test.
+std::string temp_dir(const std::string& tag);
+
+// The mricron head (ch2.nii.gz), or "" when the package is not installed.
+std::string ch2_path();
+std::string aal_path();
+
+// Runs a shell command and returns its exit status; its output goes to `log`.
+int run_command(const std::string& cmd, std::string* log = nullptr);
+
+}  // namespace rbcvr::test
