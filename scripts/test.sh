@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The project's test command: set up, build, run every GoogleTest suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+ctest --test-dir build --output-on-failure -j"$jobs" "$@"
