@@ -1,0 +1,41 @@
+// The accelerator's read-only code-element cache (paper section 6.3, DESIGN.md
+// section 10) and, for comparison, other organisations of the same capacity.
+// A cache line holds one cache block: 4 elements, 2x2x2 cells, addressed by
+// its block coordinates (cell coordinates >> 1).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "params.hpp"
+#include "vu_types.hpp"
+
+namespace rbcvr {
+
+enum class CacheKind {
+  kNone,           // every access is a line fill
+  kManhattan,      // the paper's: direct mapped by Manhattan distance to the MDRP
+  kDirectAddress,  // direct mapped by memory address (block index mod lines)
+  kLru,            // fully associative, least recently used
+};
+
+struct BlockCoord {
+  uint32_t x = 0, y = 0, z = 0;  // block coordinates
+};
+
+class BlockCache {
+ public:
+  virtual ~BlockCache() = default;
+  // Looks up the block; on a miss the block is filled. Returns true on a hit.
+  virtual bool access(const BlockCoord& b) = 0;
+  // Clears the valid bits (once per loaded volume, not per frame).
+  virtual void invalidate() = 0;
+  // Per-frame state such as the MDRP; keeps the contents.
+  virtual void begin_frame(const FrameParams& frame) = 0;
+  virtual std::string name() const = 0;
+};
+
+std::unique_ptr<BlockCache> make_cache(CacheKind kind, int lines = kCacheLines);
+CacheKind parse_cache_kind(const std::string& name);  // "none", "manhattan", "address", "lru"
+
+}  // namespace rbcvr
