@@ -1,0 +1,311 @@
+// Host ray setup: camera validation, clipping (every raypoint inside the
+// volume, checked in integer arithmetic raypoint by raypoint), depth cueing,
+// skip tables, octants, MDRP and the square-block issue order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+#include <glm/geometric.hpp>
+
+#include "camera.hpp"
+#include "error.hpp"
+
+using namespace rbcvr;
+
+namespace {
+
+// Every raypoint k of the ray, computed as the VU's adder chain does, in
+// 0 <= coordinate < (n-1) << 16, and 0 <= F < 65536.
+::testing::AssertionResult all_raypoints_inside(const RayParams& r, int nx, int ny, int nz) {
+  const int64_t lim[3] = {int64_t(nx - 1) << 16, int64_t(ny - 1) << 16, int64_t(nz - 1) << 16};
+  int64_t p[3] = {r.X, r.Y, r.Z};
+  const int64_t d[3] = {r.dX, r.dY, r.dZ};
+  int64_t f = r.F0;
+  for (int k = 0; k < r.N; ++k) {
+    for (int a = 0; a < 3; ++a)
+      if (p[a] < 0 || p[a] >= lim[a])
+        return ::testing::AssertionFailure() << "ray " << r.id << " raypoint " << k << " axis " << a << " at "
+                                             << p[a] << " outside 0.." << lim[a] - 1;
+    if (f < 0 || f >= 65536)
+      return ::testing::AssertionFailure() << "ray " << r.id << " raypoint " << k << " F " << f;
+    for (int a = 0; a < 3; ++a) p[a] += d[a];
+    f += r.dF;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// The raypoint just before the first and just after the last lies outside
+// (or is behind the eye): the clipping loses no sample.
+bool clipping_is_tight(const RayParams& r, const Camera& cam, int nx, int ny, int nz) {
+  if (r.N == kMaxRaypoints) return true;  // truncated on purpose
+  auto inside = [&](int64_t k) {
+    const int64_t lim[3] = {int64_t(nx - 1) << 16, int64_t(ny - 1) << 16, int64_t(nz - 1) << 16};
+    const int64_t p[3] = {int64_t(r.X) + k * r.dX, int64_t(r.Y) + k * r.dY, int64_t(r.Z) + k * r.dZ};
+    for (int a = 0; a < 3; ++a)
+      if (p[a] < 0 || p[a] >= lim[a]) return false;
+    return true;
+  };
+  // Behind the eye: the start is the eye itself (k = 0 of the camera's grid).
+  const bool at_eye = std::llround(cam.eye.x * 65536) == r.X && std::llround(cam.eye.y * 65536) == r.Y &&
+                      std::llround(cam.eye.z * 65536) == r.Z;
+  return (at_eye || !inside(-1)) && !inside(r.N);
+}
+
+void expect_frame_ok(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, size_t min_rays) {
+  const FrameRays fr = setup_rays(cam, nx, ny, nz, s);
+  EXPECT_GE(fr.rays.size(), min_rays);
+  EXPECT_EQ(fr.frame.width, s.width);
+  EXPECT_EQ(fr.frame.height, s.height);
+  std::set<uint32_t> ids;
+  for (const RayParams& r : fr.rays) {
+    ASSERT_TRUE(all_raypoints_inside(r, nx, ny, nz));
+    EXPECT_TRUE(ray_inside(r, nx, ny, nz));
+    EXPECT_TRUE(clipping_is_tight(r, cam, nx, ny, nz)) << "ray " << r.id;
+    EXPECT_EQ(r.octant, octant_of(r.dX, r.dY, r.dZ));
+    uint16_t m[8];
+    skip_table(r.dX, r.dY, r.dZ, m);
+    for (int sc = 0; sc < 8; ++sc) EXPECT_EQ(r.m[sc], m[sc]);
+    EXPECT_LE(r.dF, 0) << "depth cue must fade away from the eye";
+    EXPECT_TRUE(ids.insert(r.id).second) << "ray " << r.id << " issued twice";
+    EXPECT_LT(r.id, uint32_t(s.width * s.height));
+  }
+}
+
+}  // namespace
+
+TEST(Camera, RejectsBadValuesNamingTheField) {
+  const Camera good = default_camera(32, 32, 32);
+  EXPECT_NO_THROW(validate_camera(good));
+  auto message = [](const Camera& c) {
+    try {
+      validate_camera(c);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Camera c = good;
+  c.eye.y = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(c).find("eye"), std::string::npos) << message(c);
+  EXPECT_NE(message(c).find("nan"), std::string::npos) << message(c);
+  c = good;
+  c.target.x = std::numeric_limits<double>::infinity();
+  EXPECT_NE(message(c).find("target"), std::string::npos) << message(c);
+  c = good;
+  c.up.z = -std::numeric_limits<double>::infinity();
+  EXPECT_NE(message(c).find("up"), std::string::npos) << message(c);
+  c = good;
+  c.target = c.eye;
+  EXPECT_NE(message(c).find("equals target"), std::string::npos) << message(c);
+  c = good;
+  c.fov_deg = 0;
+  EXPECT_NE(message(c).find("fov 0"), std::string::npos) << message(c);
+  c.fov_deg = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(c).find("fov"), std::string::npos) << message(c);
+  c.fov_deg = 180;
+  EXPECT_NE(message(c).find("fov 180"), std::string::npos) << message(c);
+  c = good;
+  c.up = c.target - c.eye;
+  EXPECT_NE(message(c).find("parallel"), std::string::npos) << message(c);
+  c.up = {0, 0, 0};
+  EXPECT_NE(message(c).find("zero"), std::string::npos) << message(c);
+  // setup_rays validates too.
+  c = good;
+  c.fov_deg = -5;
+  EXPECT_THROW(setup_rays(c, 32, 32, 32, RaySettings{}), Error);
+}
+
+TEST(Camera, RejectsBadSettings) {
+  const Camera cam = default_camera(32, 32, 32);
+  RaySettings s;
+  s.step = 0;
+  EXPECT_THROW(setup_rays(cam, 32, 32, 32, s), Error);
+  s = {};
+  s.step = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(setup_rays(cam, 32, 32, 32, s), Error);
+  s = {};
+  s.width = 0;
+  EXPECT_THROW(setup_rays(cam, 32, 32, 32, s), Error);
+  s = {};
+  s.block = 0;
+  EXPECT_THROW(setup_rays(cam, 32, 32, 32, s), Error);
+  s = {};
+  s.cue_far = 1.5;
+  EXPECT_THROW(setup_rays(cam, 32, 32, 32, s), Error);
+  EXPECT_THROW(setup_rays(cam, 300, 32, 32, RaySettings{}), Error);
+}
+
+TEST(Camera, DefaultFramesTheVolumeFromTheFront) {
+  const Camera cam = default_camera(181, 217, 181);
+  EXPECT_DOUBLE_EQ(cam.eye.x, 90);
+  EXPECT_DOUBLE_EQ(cam.eye.z, 90);
+  EXPECT_GT(cam.eye.y, 216);
+  EXPECT_EQ(cam.up, glm::dvec3(0, 0, 1));
+  RaySettings s;
+  s.width = s.height = 64;
+  const FrameRays fr = setup_rays(cam, 181, 217, 181, s);
+  // The whole volume is on screen, with a margin: the border rays miss.
+  std::set<uint32_t> hit;
+  for (const auto& r : fr.rays) hit.insert(r.id);
+  for (int i = 0; i < 64; ++i) {
+    EXPECT_FALSE(hit.count(uint32_t(i))) << "top row " << i;
+    EXPECT_FALSE(hit.count(uint32_t(63 * 64 + i))) << "bottom row " << i;
+    EXPECT_FALSE(hit.count(uint32_t(i * 64))) << "left column " << i;
+  }
+  EXPECT_TRUE(hit.count(32 * 64 + 32));
+  // Screen right is -x (the subject's left, for RAS voxel order): the ray
+  // through the right half of the screen travels towards smaller x.
+  for (const auto& r : fr.rays) {
+    if (r.id % 64 > 40) {
+      EXPECT_LT(r.dX, 0);
+    }
+    if (r.id / 64 < 20) {
+      EXPECT_GT(r.dZ, 0) << "top rows look upwards";
+    }
+    EXPECT_LT(r.dY, 0);
+  }
+  // MDRP: the block of the front face nearest the eye.
+  EXPECT_EQ(fr.frame.mdrp[0], 45);
+  EXPECT_EQ(fr.frame.mdrp[1], 215 >> 1);
+  EXPECT_EQ(fr.frame.mdrp[2], 45);
+  EXPECT_EQ(fr.frame.map.bx, 8);
+  EXPECT_EQ(fr.frame.map.by, 8);
+}
+
+TEST(Camera, EveryRaypointInsideForManyCameras) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int dims[][3] = {{181, 217, 181}, {27, 22, 19}, {3, 3, 3}, {256, 256, 256}, {4, 40, 7}};
+  int frames = 0;
+  for (const auto& d : dims) {
+    for (int trial = 0; trial < 12; ++trial) {
+      Camera cam;
+      const glm::dvec3 c{(d[0] - 1) / 2.0, (d[1] - 1) / 2.0, (d[2] - 1) / 2.0};
+      const double r = glm::length(c) * (trial < 4 ? 0.5 : 3.0);  // first four inside: walk-throughs
+      cam.eye = c + glm::dvec3(u(rng), u(rng), u(rng)) * r;
+      cam.target = c + glm::dvec3(u(rng), u(rng), u(rng)) * (trial < 4 ? r : 0.3 * r);
+      cam.up = {u(rng), u(rng), u(rng)};
+      cam.fov_deg = 20 + 60 * (u(rng) + 1) / 2;
+      try {
+        validate_camera(cam);
+      } catch (const Error&) {
+        continue;
+      }
+      RaySettings s;
+      s.width = 24 + trial;
+      s.height = 20 + 2 * trial;
+      s.block = 1 + trial % 9;
+      s.step = trial % 3 == 0 ? 0.95 : (trial % 3 == 1 ? 0.37 : 2.5);
+      s.cue_far = trial % 2 ? 0.0 : 0.5;  // cue 0 at the far end stresses the F >= 0 rule
+      expect_frame_ok(cam, d[0], d[1], d[2], s, 0);
+      ++frames;
+    }
+  }
+  EXPECT_GT(frames, 50);
+}
+
+TEST(Camera, WalkThroughStartsAtTheEye) {
+  Camera cam;
+  cam.eye = {13.5, 10.8, 9.2};
+  cam.target = {5, 3, 12};
+  cam.up = {0, 0, 1};
+  cam.fov_deg = 70;
+  RaySettings s;
+  s.width = s.height = 24;
+  expect_frame_ok(cam, 27, 22, 19, s, 24 * 24);
+  const FrameRays fr = setup_rays(cam, 27, 22, 19, s);
+  ASSERT_EQ(fr.rays.size(), 24u * 24u);  // every ray starts inside
+  for (const auto& r : fr.rays) {
+    EXPECT_EQ(r.X, uint32_t(std::llround(13.5 * 65536)));
+    EXPECT_EQ(r.F0, 65535u) << "the eye is the nearest point: full cue";
+  }
+  EXPECT_EQ(fr.frame.mdrp[0], 6);
+  EXPECT_EQ(fr.frame.mdrp[1], 5);
+  EXPECT_EQ(fr.frame.mdrp[2], 4);
+}
+
+TEST(Camera, RaysThatMissAreNotIssued) {
+  Camera cam;
+  cam.eye = {100, 100, 100};
+  cam.target = {200, 200, 200};  // looking away from the volume
+  cam.up = {0, 0, 1};
+  EXPECT_TRUE(setup_rays(cam, 32, 32, 32, RaySettings{}).rays.empty());
+}
+
+TEST(Camera, RayLengthAndDepthCue) {
+  // Axis-aligned view down -y through the middle of a 64^3 volume.
+  Camera cam;
+  cam.eye = {31.5, 200, 31.5};
+  cam.target = {31.5, 0, 31.5};
+  cam.up = {0, 0, 1};
+  cam.fov_deg = 1;
+  RaySettings s;
+  s.width = s.height = 2;
+  s.step = 1;
+  s.cue_near = 1;
+  s.cue_far = 0.5;
+  const FrameRays fr = setup_rays(cam, 64, 64, 64, s);
+  ASSERT_EQ(fr.rays.size(), 4u);
+  for (const auto& r : fr.rays) {
+    // y from 200 down: raypoints at y = 200 - k; inside for y < 63, y >= 0.
+    EXPECT_EQ(r.N, 63) << "y = 62 .. 0";
+    EXPECT_NEAR(r.Y / 65536.0, 62, 0.02);
+    EXPECT_NEAR(r.dY / 65536.0, -1, 1e-3);
+    // Nearest point of the volume is 137 away, farthest ~ sqrt(31.5^2*2+200^2).
+    EXPECT_GT(r.F0, 60000u);
+    const double f_last = (double(r.F0) + 62.0 * r.dF) / 65535;
+    EXPECT_GT(f_last, 0.5);
+    EXPECT_LT(f_last, 0.85);
+  }
+}
+
+TEST(Camera, BlockOrderIsSquareBlocks) {
+  const auto ids = block_order(10, 7, 4);
+  ASSERT_EQ(ids.size(), 70u);
+  EXPECT_EQ(std::set<uint32_t>(ids.begin(), ids.end()).size(), 70u);
+  // First block: rows 0..3, columns 0..3.
+  const uint32_t first[] = {0, 1, 2, 3, 10, 11, 12, 13, 20, 21, 22, 23, 30, 31, 32, 33};
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(ids[i], first[i]);
+  // Second block: columns 4..7.
+  EXPECT_EQ(ids[16], 4u);
+  // Third block is the clipped one at columns 8..9.
+  EXPECT_EQ(ids[32], 8u);
+  EXPECT_EQ(ids[33], 9u);
+  EXPECT_EQ(ids[34], 18u);
+  // Rays come out in this order from setup_rays.
+  Camera cam = default_camera(16, 16, 16);
+  RaySettings s;
+  s.width = 10;
+  s.height = 7;
+  s.block = 4;
+  cam.fov_deg = 60;  // every ray hits
+  const FrameRays fr = setup_rays(cam, 16, 16, 16, s);
+  size_t j = 0;
+  for (const auto& r : fr.rays) {
+    while (j < ids.size() && ids[j] != r.id) ++j;
+    ASSERT_LT(j, ids.size()) << "ray " << r.id << " out of block order";
+  }
+}
+
+TEST(Camera, DepthCueNeverLeavesRangeAtTheFarCorner) {
+  // Rays towards the farthest corner with cue 0 there: F ends near 0, where a
+  // rounded increment would overshoot below 0 without the host's correction.
+  for (int i = 0; i < 40; ++i) {
+    Camera cam;
+    cam.eye = {-20.0 - 0.37 * i, -20.0 - 0.11 * i, -20.0 - 0.23 * i};
+    cam.target = {31, 31, 31};
+    cam.up = {0, 0, 1};
+    cam.fov_deg = 5;
+    RaySettings s;
+    s.width = s.height = 9;
+    s.step = 0.3 + 0.061 * i;
+    s.cue_near = 1;
+    s.cue_far = 0;
+    const FrameRays fr = setup_rays(cam, 32, 32, 32, s);
+    ASSERT_FALSE(fr.rays.empty());
+    for (const auto& r : fr.rays) ASSERT_TRUE(all_raypoints_inside(r, 32, 32, 32)) << "trial " << i;
+  }
+}
