@@ -38,4 +38,18 @@ class BlockCache {
 std::unique_ptr<BlockCache> make_cache(CacheKind kind, int lines = kCacheLines);
 CacheKind parse_cache_kind(const std::string& name);  // "none", "manhattan", "address", "lru"
 
+// The inverse of parse_cache_kind, and every kind in a fixed order (for sweeps).
+std::string cache_kind_name(CacheKind kind);
+inline constexpr CacheKind kAllCacheKinds[] = {CacheKind::kNone, CacheKind::kManhattan,
+                                               CacheKind::kDirectAddress, CacheKind::kLru};
+
+// The block coordinates of the block holding cell (x, y, z) (DESIGN.md section 6).
+inline constexpr BlockCoord block_of_cell(uint32_t x, uint32_t y, uint32_t z) { return {x >> 1, y >> 1, z >> 1}; }
+
+// The Manhattan cache's line index: |Xb-Mx| + |Yb-My| + |Zb-Mz|.
+inline constexpr uint32_t manhattan_distance(const BlockCoord& b, const uint8_t m[3]) {
+  auto d = [](uint32_t u, uint32_t v) { return u > v ? u - v : v - u; };
+  return d(b.x, m[0]) + d(b.y, m[1]) + d(b.z, m[2]);
+}
+
 }  // namespace rbcvr
