@@ -1,0 +1,147 @@
+// rbcvr render: source -> rays -> VU backend -> per-material frames -> PNG,
+// plus optional statistics, test vectors and the saved frames for compose.
+// The pipeline lives in the library (render.hpp, compose.hpp, scene_source.hpp);
+// this file only maps flags to it and writes the outputs.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "camera.hpp"
+#include "command.hpp"
+#include "compose.hpp"
+#include "error.hpp"
+#include "file_io.hpp"
+#include "render.hpp"
+#include "scene_source.hpp"
+#include "test_vectors.hpp"
+
+namespace rbcvr::cli {
+namespace {
+
+struct RenderArgs {
+  std::string source, out_png, stats, export_dir, save_frames;
+  std::string eye, target, up, materials, weights = "1,1,1,1,1", cue;
+  std::string mode = "surface", backend = "golden", labels, classes;
+  double fov = NAN, step = 0.95;
+  int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax;
+};
+
+glm::dvec3 parse_vec3(const std::string& flag, const std::string& text) {
+  double v[3];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3)
+    throw Error(flag + " '" + text + "' is not X,Y,Z");
+  return {v[0], v[1], v[2]};
+}
+
+// Flags override the default camera one by one, so --eye alone moves the eye
+// and keeps looking at the centre.
+Camera make_camera(const RenderArgs& a, const RbcImage& img) {
+  Camera cam = default_camera(img.nx, img.ny, img.nz);
+  if (!a.eye.empty()) cam.eye = parse_vec3("--eye", a.eye);
+  if (!a.target.empty()) cam.target = parse_vec3("--target", a.target);
+  if (!a.up.empty()) cam.up = parse_vec3("--up", a.up);
+  if (!std::isnan(a.fov)) cam.fov_deg = a.fov;
+  validate_camera(cam);
+  return cam;
+}
+
+RenderRequest make_request(const RenderArgs& a, const RbcImage& img) {
+  RenderRequest req;
+  req.camera = make_camera(a, img);
+  req.rays.width = req.rays.height = a.size;
+  req.rays.step = a.step;
+  req.rays.block = a.block;
+  if (!a.cue.empty()) {
+    double n, f;
+    char tail = 0;
+    if (std::sscanf(a.cue.c_str(), "%lf,%lf%c", &n, &f, &tail) != 2)
+      throw Error("--depth-cue '" + a.cue + "' is not NEAR,FAR");
+    req.rays.cue_near = n;
+    req.rays.cue_far = f;
+  }
+  validate_settings(req.rays);
+  req.controls = mode_defaults(parse_mode(a.mode));
+  if (a.threshold >= 0) req.controls.threshold = uint8_t(a.threshold);
+  if (a.landing >= 0) req.controls.landing_run = uint16_t(a.landing);
+  if (!a.materials.empty()) parse_materials(a.materials, req.controls.materials);
+  return req;
+}
+
+// frame.json must name an .rbc that resolves: the input itself, or the
+// encoded image written beside the vectors.
+void export_vectors(const std::string& dir, const LoadedScene& scene, const RenderOutput& out) {
+  TestVectors tv;
+  make_dirs(dir);
+  if (scene.from_rbc) {
+    tv.rbc_path = std::filesystem::absolute(scene.source).lexically_normal().string();
+  } else {
+    tv.rbc_path = "scene.rbc";
+    write_rbc(dir + "/scene.rbc", scene.image);
+  }
+  tv.frame = out.rays.frame;
+  tv.rays = out.rays.rays;
+  tv.results = out.results;
+  write_vectors(dir, tv);
+}
+
+int run_render(const RenderArgs& a) {
+  SceneSourceOptions so;
+  so.rmax = a.rmax;
+  so.preprocess.labels_path = a.labels;
+  so.preprocess.materials = a.classes;
+  ComposeOptions co;
+  co.weights = parse_weights(a.weights);  // bad flags fail before the long work
+  co.upscale = a.upscale;
+  const LoadedScene scene = load_scene(a.source, so);
+  const RenderRequest req = make_request(a, scene.image);
+  auto backend = make_backend(a.backend, a.threads);
+  RenderOutput out = render(scene.image, req, *backend);
+  const Image8 screen = compose(out.frames, co);
+  // Every output is complete in memory before the first is written.
+  write_png(a.out_png, screen);
+  if (!a.save_frames.empty()) write_frames(a.save_frames, out.frames);
+  if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name()));
+  if (!a.export_dir.empty()) export_vectors(a.export_dir, scene, out);
+  std::printf("rendered %zu rays, %u raypoints in %.1f ms (%.0f Mraypoints/s) -> %s\n", out.rays.rays.size(),
+              out.totals.visited, out.seconds_vu * 1e3,
+              out.seconds_vu > 0 ? out.totals.visited / out.seconds_vu / 1e6 : 0.0, a.out_png.c_str());
+  return 0;
+}
+
+const Registration reg(
+    "render", "Render a scene (.rbc, .nii.gz or synthetic:NAME[:N]) with a VU backend to a PNG",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<RenderArgs>();
+      sub.add_option("source", a->source, "IN.rbc | IN.nii.gz | synthetic:NAME[:N]")->required();
+      sub.add_option("-o,--output", a->out_png, "output PNG")->required();
+      sub.add_option("--eye", a->eye, "eye position X,Y,Z in voxel coordinates");
+      sub.add_option("--target", a->target, "point looked at, X,Y,Z");
+      sub.add_option("--up", a->up, "up direction X,Y,Z");
+      sub.add_option("--fov", a->fov, "vertical field of view in degrees (default 30)");
+      sub.add_option("--mode", a->mode, "surface | mip | translucent")->capture_default_str();
+      sub.add_option("--threshold", a->threshold, "threshold T (0..255)")->check(CLI::Range(0, 255));
+      sub.add_option("--landing", a->landing, "landing run L (0..4095, 4095 = infinite)")->check(CLI::Range(0, 4095));
+      sub.add_option("--materials", a->materials, "material properties P[0..3], e.g. opaque,translucent,invalid,invalid");
+      sub.add_option("--size", a->size, "rays per side")->capture_default_str();
+      sub.add_option("--step", a->step, "raypoint distance in grid units")->capture_default_str();
+      sub.add_option("--block", a->block, "square screen block edge, in rays")->capture_default_str();
+      sub.add_option("--depth-cue", a->cue, "cue factors NEAR,FAR at the nearest and farthest point (default 1,0.35)");
+      sub.add_option("--backend", a->backend, "VU backend (golden, hls, ...)")->capture_default_str();
+      sub.add_option("--threads", a->threads, "threads (0 = all cores)")->capture_default_str();
+      sub.add_option("--weights", a->weights, "blend WO,W0,W1,W2,W3 (opaque register, accumulators 0..3)")
+          ->capture_default_str();
+      sub.add_option("--upscale", a->upscale, "bilinear magnification of the frame")->capture_default_str();
+      sub.add_option("--stats", a->stats, "write statistics JSON");
+      sub.add_option("--export-vectors", a->export_dir, "write frame.json, rays.bin, results.bin to DIR");
+      sub.add_option("--save-frames", a->save_frames, "save the per-material frames for rbcvr compose");
+      sub.add_option("--rmax", a->rmax, "distance-coding radius when encoding a NIfTI or synthetic source")
+          ->capture_default_str();
+      sub.add_option("--labels", a->labels, "label volume for classification (NIfTI sources)");
+      sub.add_option("--classes", a->classes, "classification spec (docs/preprocessing.md)");
+      return [a] { return run_render(*a); };
+    });
+
+}  // namespace
+}  // namespace rbcvr::cli

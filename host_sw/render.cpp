@@ -1,0 +1,132 @@
+#include "render.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "error.hpp"
+#include "weight_table.hpp"
+
+namespace rbcvr {
+
+using nlohmann::json;
+
+RenderMode parse_mode(const std::string& name) {
+  if (name == "surface") return RenderMode::kSurface;
+  if (name == "mip") return RenderMode::kMip;
+  if (name == "translucent") return RenderMode::kTranslucent;
+  throw Error("mode '" + name + "' is not one of surface, mip, translucent");
+}
+
+FrameControls mode_defaults(RenderMode mode) {
+  FrameControls c;
+  switch (mode) {
+    case RenderMode::kSurface:
+      // The threshold rejects the faint interpolated fringe around a surface;
+      // the landing run lets O take the brightest of a few raypoints past it.
+      c.threshold = 24;
+      c.landing_run = 2;
+      break;
+    case RenderMode::kMip:
+      c.threshold = 0;
+      c.landing_run = kInfiniteLanding;
+      break;
+    case RenderMode::kTranslucent:
+      c.threshold = 0;
+      c.landing_run = 0;
+      std::fill(std::begin(c.materials), std::end(c.materials), uint8_t(kTranslucent));
+      break;
+  }
+  return c;
+}
+
+void parse_materials(const std::string& spec, uint8_t out[kMaterials]) {
+  std::stringstream ss(spec);
+  std::string item;
+  int t = 0;
+  uint8_t p[kMaterials];
+  while (std::getline(ss, item, ',')) {
+    std::string s;
+    for (char ch : item) s += char(std::tolower(static_cast<unsigned char>(ch)));
+    if (t >= kMaterials) throw Error("materials: '" + spec + "' has more than 4 entries");
+    if (s == "invalid" || s == "i" || s == "0") p[t] = kInvalid;
+    else if (s == "opaque" || s == "o" || s == "1") p[t] = kOpaque;
+    else if (s == "translucent" || s == "t" || s == "2") p[t] = kTranslucent;
+    else if (s == "3") p[t] = kReserved;
+    else throw Error("materials: entry " + std::to_string(t) + " '" + item + "' is not invalid, opaque or translucent");
+    ++t;
+  }
+  if (t != kMaterials)
+    throw Error("materials: '" + spec + "' has " + std::to_string(t) +
+                " entries, expected 4 (properties of materials 0..3)");
+  std::copy(p, p + kMaterials, out);
+}
+
+std::vector<RayResult> run_rays(const RbcImage& image, const FrameParams& frame, const std::vector<RayParams>& rays,
+                                VuBackend& backend) {
+  FrameSetup setup{&image, weight_table().data(), frame};
+  std::vector<RayResult> results;
+  backend.run(setup, rays, results);
+  if (results.size() != rays.size())
+    throw Error("backend " + backend.name() + " returned " + std::to_string(results.size()) + " results for " +
+                std::to_string(rays.size()) + " rays");
+  return results;
+}
+
+static json camera_json(const Camera& c) {
+  return {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+          {"target", {c.target.x, c.target.y, c.target.z}},
+          {"up", {c.up.x, c.up.y, c.up.z}},
+          {"fov", c.fov_deg}};
+}
+
+RenderOutput render(const RbcImage& image, const RenderRequest& req, VuBackend& backend) {
+  using clock = std::chrono::steady_clock;
+  RenderOutput out;
+  const auto t0 = clock::now();
+  out.rays = setup_rays(req.camera, image.nx, image.ny, image.nz, req.rays);
+  FrameParams& f = out.rays.frame;
+  f.threshold = req.controls.threshold;
+  f.landing_run = req.controls.landing_run;
+  std::copy(req.controls.materials, req.controls.materials + kMaterials, f.materials);
+  weight_table();  // built on first use: not part of the render time
+  const auto t1 = clock::now();
+  out.results = run_rays(image, f, out.rays.rays, backend);
+  const auto t2 = clock::now();
+  out.seconds_setup = std::chrono::duration<double>(t1 - t0).count();
+  out.seconds_vu = std::chrono::duration<double>(t2 - t1).count();
+  for (const auto& r : out.results) out.totals += r.count;
+  out.frames = frames_from_results(req.rays.width, req.rays.height, out.results);
+  out.frames.meta = json{{"volume", {image.nx, image.ny, image.nz}},
+                         {"camera", camera_json(req.camera)},
+                         {"step", req.rays.step},
+                         {"block", req.rays.block},
+                         {"cue", {req.rays.cue_near, req.rays.cue_far}},
+                         {"threshold", f.threshold},
+                         {"landing_run", f.landing_run},
+                         {"materials", {f.materials[0], f.materials[1], f.materials[2], f.materials[3]}},
+                         {"mdrp", {f.mdrp[0], f.mdrp[1], f.mdrp[2]}},
+                         {"backend", backend.name()},
+                         {"rays", out.rays.rays.size()}}
+                        .dump();
+  return out;
+}
+
+std::string stats_json(const RenderOutput& out, const std::string& backend_name) {
+  const RayCounters& c = out.totals;
+  json j{{"backend", backend_name},
+         {"width", out.rays.frame.width},
+         {"height", out.rays.frame.height},
+         {"rays", out.rays.rays.size()},
+         {"raypoints", {{"visited", c.visited}, {"empty", c.empty}, {"discarded", c.discarded},
+                        {"below_threshold", c.below}, {"full", c.full}}},
+         {"seconds_setup", out.seconds_setup},
+         {"seconds_render", out.seconds_vu},
+         {"raypoints_per_second", out.seconds_vu > 0 ? double(c.visited) / out.seconds_vu : 0.0}};
+  return j.dump(1) + "\n";
+}
+
+}  // namespace rbcvr

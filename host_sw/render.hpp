@@ -1,0 +1,56 @@
+// The reusable rendering pipeline: memory image + camera -> rays (camera.hpp)
+// -> a VU backend (vu_backend.hpp) -> per-material frames (frame_store.hpp);
+// compose.hpp turns frames into a screen. The CLI, tests, sweeps and the ref
+// renderer's comparisons all go through render().
+#pragma once
+#include <string>
+#include <vector>
+
+#include "camera.hpp"
+#include "frame_store.hpp"
+#include "rbc_format.hpp"
+#include "vu_backend.hpp"
+
+namespace rbcvr {
+
+// The per-frame controls of the greyvalue processor (DESIGN.md section 8).
+struct FrameControls {
+  uint8_t threshold = 0;
+  uint16_t landing_run = 0;
+  uint8_t materials[kMaterials] = {kOpaque, kOpaque, kOpaque, kOpaque};
+};
+
+// surface: all opaque, threshold + short landing run; mip: all opaque, T = 0,
+// L = 4095 (paper 3.1); translucent: all translucent, T = 0.
+enum class RenderMode { kSurface, kMip, kTranslucent };
+RenderMode parse_mode(const std::string& name);
+FrameControls mode_defaults(RenderMode mode);
+// "opaque,translucent,invalid,invalid" (or o/t/i, or the codes 0..3) -> P[0..3].
+void parse_materials(const std::string& spec, uint8_t out[kMaterials]);
+
+struct RenderRequest {
+  Camera camera;
+  RaySettings rays;
+  FrameControls controls;
+};
+
+struct RenderOutput {
+  FrameRays rays;                  // frame parameters (controls applied) and rays, issue order
+  std::vector<RayResult> results;  // results[i] belongs to rays.rays[i]
+  MaterialFrames frames;           // results scattered to pixels, meta filled in
+  RayCounters totals;
+  double seconds_setup = 0;        // host ray setup
+  double seconds_vu = 0;           // backend run: the render time proper
+};
+
+// Sets up the rays for `image`, runs them on `backend`, gathers the frames.
+RenderOutput render(const RbcImage& image, const RenderRequest& request, VuBackend& backend);
+
+// Runs prepared rays only (what sweeps and the test-vector round trip need).
+std::vector<RayResult> run_rays(const RbcImage& image, const FrameParams& frame,
+                                const std::vector<RayParams>& rays, VuBackend& backend);
+
+// The --stats record: raypoint classes, rays, times, raypoints/s (JSON text).
+std::string stats_json(const RenderOutput& out, const std::string& backend_name);
+
+}  // namespace rbcvr
