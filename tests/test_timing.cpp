@@ -1,0 +1,162 @@
+// The transaction-level timing model (timing_model.hpp): the paper's own
+// Table 1 counts, hand-made traces with known schedules, and the relations
+// between one VU, two VUs and the PCI bound on a traced frame.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cache_model.hpp"
+#include "encoder.hpp"
+#include "error.hpp"
+#include "timing_model.hpp"
+#include "weight_table.hpp"
+
+using namespace rbcvr;
+
+namespace {
+
+FrameTrace hand_trace(const std::vector<std::vector<uint32_t>>& rays) {
+  FrameTrace t;
+  for (const auto& r : rays) {
+    t.ray_begin.push_back(uint32_t(t.points.size()));
+    t.points.insert(t.points.end(), r.begin(), r.end());
+  }
+  t.ray_begin.push_back(uint32_t(t.points.size()));
+  return t;
+}
+
+uint32_t pt(uint32_t x, uint32_t y, uint32_t z, RaypointClass c) { return pack_point({x, y, z}, c); }
+
+}  // namespace
+
+TEST(TimingModel, PaperTable1CountsGiveDesignTimes) {
+  // DESIGN.md section 10: the paper's counts, non-empty raypoints at 360 ns.
+  FrameCounts a;
+  a.raypoints = 1058672;
+  a.empty = 801152;
+  a.below = a.raypoints - a.empty;
+  a.misses = 580276;
+  a.hits = 478396;
+  ASSERT_EQ(a.hits + a.misses, a.raypoints);
+  EXPECT_EQ(std::lround(one_vu_ns(a) / 1e6), 575);
+  EXPECT_NEAR(a.hit_ratio(), 0.452, 0.0005);
+
+  FrameCounts b;
+  b.raypoints = 775312;
+  b.empty = 411214;
+  b.below = b.raypoints - b.empty;
+  b.misses = 140417;
+  b.hits = 634895;
+  ASSERT_EQ(b.hits + b.misses, b.raypoints);
+  EXPECT_EQ(std::lround(one_vu_ns(b) / 1e6), 331);
+  EXPECT_NEAR(b.hit_ratio(), 0.819, 0.0005);
+  EXPECT_NEAR(pci_bound_ns(b), 140417 * 450.0, 1e-6);
+}
+
+TEST(TimingModel, PacksPoints) {
+  const uint32_t p = pt(127, 3, 99, RaypointClass::kBelow);
+  EXPECT_EQ(point_block(p).x, 127u);
+  EXPECT_EQ(point_block(p).y, 3u);
+  EXPECT_EQ(point_block(p).z, 99u);
+  EXPECT_EQ(point_class(p), RaypointClass::kBelow);
+}
+
+TEST(TimingModel, OneVuAddsMemoryAndProcessing) {
+  // Ray 0: miss+empty, hit+full; ray 1: miss+below, hit+discarded.
+  const FrameTrace t = hand_trace({{pt(1, 1, 1, RaypointClass::kEmpty), pt(1, 1, 1, RaypointClass::kFull)},
+                                   {pt(2, 1, 1, RaypointClass::kBelow), pt(2, 1, 1, RaypointClass::kDiscarded)}});
+  auto cache = make_cache(CacheKind::kManhattan);
+  const FrameTiming r = simulate_frame(t, *cache, 1);
+  EXPECT_EQ(r.counts.hits, 2u);
+  EXPECT_EQ(r.counts.misses, 2u);
+  EXPECT_EQ(r.counts.raypoints, 4u);
+  EXPECT_DOUBLE_EQ(r.ns, (450 + 240) + (60 + 480) + (450 + 360) + (60 + 240));
+  EXPECT_DOUBLE_EQ(r.ns, one_vu_ns(r.counts));
+  EXPECT_DOUBLE_EQ(r.pci_bound_ns, 900);
+  EXPECT_DOUBLE_EQ(r.cycles(), r.ns / 30);
+}
+
+TEST(TimingModel, TwoVusSerialiseLineFills) {
+  // Two one-point rays that both miss at t = 0: VU 0 fills 0..450, VU 1 waits
+  // for the bus and fills 450..900; processing (240) overlaps.
+  const FrameTrace t = hand_trace({{pt(1, 0, 0, RaypointClass::kEmpty)}, {pt(5, 0, 0, RaypointClass::kEmpty)}});
+  auto c1 = make_cache(CacheKind::kNone), c2 = make_cache(CacheKind::kNone);
+  EXPECT_DOUBLE_EQ(simulate_frame(t, *c1, 1).ns, 2 * (450 + 240));
+  const FrameTiming two = simulate_frame(t, *c2, 2);
+  EXPECT_DOUBLE_EQ(two.ns, 900 + 240);
+  EXPECT_DOUBLE_EQ(two.bus_busy_ns, 900);
+}
+
+TEST(TimingModel, TwoVusOverlapProcessing) {
+  // After one fill, all hits: the two VUs run side by side. Ray 2 goes to the
+  // VU that frees first (VU 1, whose ray is shorter).
+  const uint32_t h = pt(0, 0, 0, RaypointClass::kFull);
+  const FrameTrace t = hand_trace({{h, h, h}, {h}, {h}});
+  auto c = make_cache(CacheKind::kLru);
+  const FrameTiming r = simulate_frame(t, *c, 2);
+  // VU0: miss 0..450, +480 -> 930, hit +60 +480 -> 1470, hit -> 2010.
+  // VU1: its request at 0 hits the tag written by VU0's miss but waits for the
+  // burst to end at 450: +480 -> 930; then ray 2: hit -> 1470.
+  EXPECT_EQ(r.counts.misses, 1u);
+  EXPECT_EQ(r.counts.hits, 4u);
+  EXPECT_DOUBLE_EQ(r.ns, 2010);
+  // With a one-point first ray the wait shows in the frame time: VU1 finishes
+  // its only ray at 450 + 480, not at 60 + 480.
+  const FrameTrace u = hand_trace({{h}, {h}});
+  auto c2 = make_cache(CacheKind::kLru);
+  EXPECT_DOUBLE_EQ(simulate_frame(u, *c2, 2).ns, 930);
+}
+
+TEST(TimingModel, RejectsBadVuCount) {
+  auto c = make_cache(CacheKind::kNone);
+  EXPECT_THROW(simulate_frame(hand_trace({}), *c, 0), Error);
+}
+
+TEST(TimingModel, TracedFrameRelations) {
+  // A ball scene and oblique rays: one VU equals the additive formula; two VUs
+  // are faster than one, never faster than the bus alone, and the cache state
+  // carries over frames (the second frame hits at least as often).
+  const int n = 32;
+  ShadedScene scene{Volume8(n, n, n), Volume8(n, n, n)};
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        if ((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16) < 100) scene.intensity(x, y, z) = 180;
+  const RbcImage img = encode_rbc(scene, 3);
+  FrameParams f;
+  f.map = img.map;
+  f.threshold = 100;
+  f.landing_run = 4;
+  std::vector<RayParams> rays;
+  for (int j = 0; j < 24; ++j)
+    for (int i = 0; i < 24; ++i) {
+      RayParams r;
+      r.id = uint32_t(j * 24 + i);
+      r.X = uint32_t(4 + i) << 16;
+      r.Y = uint32_t(4 + j) << 16;
+      r.Z = 0x8000;
+      r.dX = 0x0400; r.dY = 0x0200; r.dZ = 0xF333;
+      r.N = 30;
+      r.F0 = 0xFFFF; r.dF = -0x400;
+      r.octant = octant_of(r.dX, r.dY, r.dZ);
+      skip_table(r.dX, r.dY, r.dZ, r.m);
+      rays.push_back(r);
+    }
+  const FrameTrace t = trace_frame(img, weight_table().data(), f, rays, 2);
+  const FrameTrace t1 = trace_frame(img, weight_table().data(), f, rays, 1);
+  EXPECT_EQ(t.points, t1.points);
+  EXPECT_EQ(t.ray_begin, t1.ray_begin);
+  ASSERT_EQ(t.rays(), rays.size());
+  for (CacheKind k : kAllCacheKinds) {
+    auto c1 = make_cache(k), c2 = make_cache(k);
+    const FrameTiming one = simulate_frame(t, *c1, 1);
+    const FrameTiming two = simulate_frame(t, *c2, 2);
+    EXPECT_DOUBLE_EQ(one.ns, one_vu_ns(one.counts)) << cache_kind_name(k);
+    EXPECT_EQ(one.counts.raypoints, t.points.size());
+    EXPECT_EQ(one.counts.full + one.counts.below + one.counts.empty + one.counts.discarded, t.points.size());
+    EXPECT_LT(two.ns, one.ns) << cache_kind_name(k);
+    EXPECT_GE(two.ns, two.pci_bound_ns) << cache_kind_name(k);
+    const FrameTiming again = simulate_frame(t, *c1, 1);
+    EXPECT_GE(again.counts.hits, one.counts.hits) << cache_kind_name(k);
+  }
+}
