@@ -1,0 +1,111 @@
+// The Table 1 driver (table1.hpp) on a small synthetic head-like scene: the
+// structure of the result, the relations the model must keep between cache
+// organisations, VU counts and views, and the JSON / Markdown outputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "encoder.hpp"
+#include "error.hpp"
+#include "table1.hpp"
+#include "weight_table.hpp"
+
+using namespace rbcvr;
+
+namespace {
+
+// A shell (skin) around a ball (brain), as a thresholded surface sees a head.
+RbcImage shell_scene(int n) {
+  ShadedScene s{Volume8(n, n, n), Volume8(n, n, n)};
+  const double c = (n - 1) / 2.0;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
+        if (r < 0.42 * n && r > 0.36 * n) s.intensity(x, y, z) = uint8_t(120 + (x * 7 + y * 3) % 100);
+        if (r < 0.25 * n) {
+          s.intensity(x, y, z) = 90;
+          s.material(x, y, z) = 1;
+        }
+      }
+  return encode_rbc(s, 3);
+}
+
+Table1Settings small_settings() {
+  Table1Settings s;
+  s.rays.width = s.rays.height = 64;
+  s.sweep_steps = 4;
+  s.threads = 2;
+  return s;
+}
+
+}  // namespace
+
+TEST(Table1, ViewsAndRelations) {
+  const RbcImage img = shell_scene(48);
+  const Table1Result t = run_table1(img, weight_table().data(), "synthetic shell", small_settings());
+  ASSERT_EQ(t.rows.size(), 2u);
+  ASSERT_EQ(t.sweep.size(), 4u);
+  for (const auto* list : {&t.rows, &t.sweep})
+    for (const ViewResult& v : *list) {
+      ASSERT_EQ(v.caches.size(), 4u) << v.name;
+      EXPECT_GT(v.rays, 0u) << v.name;
+      EXPECT_GT(v.counts.raypoints, v.rays / 2) << v.name;
+      EXPECT_EQ(v.counts.raypoints, v.counts.empty + v.counts.discarded + v.counts.below + v.counts.full);
+      for (const CacheResult& c : v.caches) {
+        // The raypoints are the golden model's; only memory times differ.
+        EXPECT_EQ(c.one_vu.counts.raypoints, v.counts.raypoints);
+        EXPECT_EQ(c.one_vu.counts.hits + c.one_vu.counts.misses, v.counts.raypoints);
+        EXPECT_DOUBLE_EQ(c.one_vu.ns, one_vu_ns(c.one_vu.counts));
+        EXPECT_LT(c.two_vu.ns, c.one_vu.ns) << v.name << " " << cache_kind_name(c.kind);
+        EXPECT_GE(c.two_vu.ns, c.two_vu.pci_bound_ns);
+        EXPECT_GE(c.warm_hit_ratio, c.one_vu.counts.hit_ratio() - 1e-12);
+      }
+      EXPECT_EQ(v.cache(CacheKind::kNone).one_vu.counts.hits, 0u);
+      EXPECT_GT(v.cache(CacheKind::kManhattan).one_vu.counts.hit_ratio(), 0.1) << v.name;
+    }
+  for (const ViewResult& v : t.rows) EXPECT_GT(v.cache(CacheKind::kManhattan).one_vu.counts.hit_ratio(), 0.4);
+  // Magnifying packs rays closer per block: the Manhattan cache hits more.
+  EXPECT_GT(t.rows[1].cache(CacheKind::kManhattan).one_vu.counts.hit_ratio(),
+            t.rows[0].cache(CacheKind::kManhattan).one_vu.counts.hit_ratio());
+  // The walk-through end of the sweep hits more than its far end.
+  EXPECT_GT(t.sweep.back().cache(CacheKind::kManhattan).one_vu.counts.hit_ratio(),
+            t.sweep.front().cache(CacheKind::kManhattan).one_vu.counts.hit_ratio());
+}
+
+TEST(Table1, SweepMovesFromFarToInside) {
+  const auto views = sweep_views(40, 50, 30, 5);
+  ASSERT_EQ(views.size(), 5u);
+  const Camera far = far_view(40, 50, 30);
+  EXPECT_GT(views.front().eye.y, far.eye.y);  // starts beyond the far view
+  const glm::dvec3 c = far.target;
+  EXPECT_NEAR(views.back().eye.y, c.y, 1e-9);  // ends at the centre, looking the same way
+  for (size_t i = 1; i < views.size(); ++i) EXPECT_LT(views[i].eye.y, views[i - 1].eye.y);
+  EXPECT_LT(magnified_view(40, 50, 30).fov_deg, far.fov_deg);
+  EXPECT_THROW(sweep_views(40, 50, 30, 1), Error);
+}
+
+TEST(Table1, WritesJsonAndMarkdown) {
+  const RbcImage img = shell_scene(24);
+  Table1Settings s = small_settings();
+  s.rays.width = s.rays.height = 32;
+  s.sweep_steps = 2;
+  const Table1Result t = run_table1(img, weight_table().data(), "synthetic shell", s);
+  const auto j = nlohmann::json::parse(table1_json(t));
+  ASSERT_EQ(j["paper"].size(), 2u);
+  EXPECT_EQ(j["paper"][0]["misses"], 580276);
+  EXPECT_EQ(j["paper"][1]["raypoints"], 775312);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][0]["raypoints"], t.rows[0].counts.raypoints);
+  EXPECT_EQ(j["rows"][1]["caches"]["manhattan"]["one_vu"]["misses"],
+            t.rows[1].cache(CacheKind::kManhattan).one_vu.counts.misses);
+  EXPECT_EQ(j["sweep"].size(), 2u);
+  EXPECT_EQ(j["settings"]["step"], 0.95);
+  const std::string md = table1_markdown(t);
+  EXPECT_NE(md.find("paper Figure 14a"), std::string::npos);
+  EXPECT_NE(md.find("1,058,672"), std::string::npos);
+  EXPECT_NE(md.find("| far (Figure 14a) | manhattan |"), std::string::npos);
+  EXPECT_NE(md.find("walk-through"), std::string::npos);
+}
