@@ -3,10 +3,14 @@
 // to four materials, and gradient shaded into one 8-bit intensity per voxel.
 // docs/preprocessing.md documents every option and the synthetic scenes.
 #pragma once
+#include <array>
 #include <string>
+#include <vector>
 
+#include "material_spec.hpp"
 #include "params.hpp"
 #include "volume.hpp"
+#include "window.hpp"
 
 namespace rbcvr {
 
@@ -17,6 +21,7 @@ struct PreprocessOptions {
   bool resample = false;     // allow (and perform) downsampling of axes over 256
   int lights = 6;            // directional lights at infinity
   double ambient = 0.15;     // ambient term of the shading
+  int threads = 0;           // 0 = all cores; results do not depend on it
 };
 
 struct Preprocessed {
@@ -25,10 +30,24 @@ struct Preprocessed {
   float spacing[3] = {1, 1, 1};  // voxel size after resampling
   std::string source;            // what was loaded
   double seconds_load = 0, seconds_classify = 0, seconds_shade = 0;
+  // What was done, for the log and tests.
+  std::vector<MaterialDef> materials;     // as parsed (default spec if none given)
+  std::string materials_spec;             // canonical spelling of `materials`
+  Window window;                          // stored values mapped to 0 and 255
+  std::array<int, 3> input_dims{0, 0, 0};  // before resampling
+  bool resampled = false;
+  double seconds_resample = 0, seconds_window = 0;
+  size_t material_voxels[kMaterials] = {0, 0, 0, 0};
+  size_t removed_voxels = 0;
 };
 
 // `source` is a NIfTI path or a synthetic scene "synthetic:NAME[:N]"
 // (NAME = marschner-lobb | shepp-logan | spheres, N = grid size).
 Preprocessed preprocess(const std::string& source, const PreprocessOptions& options);
+
+// The --materials used when none is given, for a NIfTI source with or without labels.
+inline constexpr const char* kDefaultMaterials = "head:range=40-255:surface:ramp=20";
+inline constexpr const char* kDefaultMaterialsWithLabels =
+    "labelled:labels=1-65535:surface,head:range=40-255:surface:ramp=20";
 
 }  // namespace rbcvr

@@ -1,0 +1,25 @@
+// Classification (paper section 2): every voxel gets the first material of the
+// spec whose selection (intensity range and/or label values) it matches, and
+// that material's opacity; voxels matching none are removed (opacity 0).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "material_spec.hpp"
+#include "volume.hpp"
+
+namespace rbcvr {
+
+struct Classification {
+  Volume8 tags;              // material tag 0..3 (0 also for removed voxels)
+  std::vector<float> alpha;  // opacity of the voxel's material, 0 = removed
+  size_t counts[4] = {0, 0, 0, 0};  // voxels per material
+  size_t removed = 0;
+};
+
+// `labels` (same grid, may be null) is needed iff a material selects labels;
+// throws rbcvr::Error naming the material otherwise.
+Classification classify(const Volume8& windowed, const std::vector<uint16_t>* labels,
+                        const std::vector<MaterialDef>& materials, int threads = 0);
+
+}  // namespace rbcvr

@@ -1,0 +1,160 @@
+// rbcvr encode: preprocess a volume (or take an already shaded pair), encode
+// it with Redundant Block Compression and distance coding, write the .rbc.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "command.hpp"
+#include "encoder.hpp"
+#include "error.hpp"
+#include "file_io.hpp"
+#include "nifti_io.hpp"
+#include "preprocess.hpp"
+#include "rbc_format.hpp"
+
+namespace rbcvr::cli {
+
+namespace {
+
+struct EncodeArgs {
+  std::string input, labels, materials, shaded, tags, export_dir, output;
+  int rmax = kDefaultRmax;
+  bool resample = false;
+  std::vector<double> window{0.5, 99.5};
+  int lights = 6;
+  double ambient = 0.15;
+  int threads = 0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// An already shaded pair: DIR (holding shaded.nii.gz and materials.nii.gz), or
+// a shaded file with --tags.
+ShadedScene load_shaded(const EncodeArgs& a) {
+  std::string shaded = a.shaded, tags = a.tags;
+  if (std::filesystem::is_directory(shaded)) {
+    if (!tags.empty()) throw Error("--tags: not allowed when --shaded names a directory (" + shaded + ")");
+    tags = shaded + "/materials.nii.gz";
+    shaded = shaded + "/shaded.nii.gz";
+  } else if (tags.empty()) {
+    throw Error("--shaded " + shaded + ": a shaded file needs --tags MATERIALS.nii.gz (or give a directory)");
+  }
+  ShadedScene s;
+  s.intensity = read_nifti_u8(shaded);
+  s.material = read_nifti_u8(tags);
+  if (s.material.nx != s.intensity.nx || s.material.ny != s.intensity.ny || s.material.nz != s.intensity.nz)
+    throw Error(tags + ": grid " + std::to_string(s.material.nx) + "x" + std::to_string(s.material.ny) + "x" +
+                std::to_string(s.material.nz) + " does not match " + shaded);
+  for (size_t i = 0; i < s.material.data.size(); ++i)
+    if (s.material.data[i] >= kMaterials)
+      throw Error(tags + ": voxel " + std::to_string(i) + " tag " + std::to_string(s.material.data[i]) +
+                  " out of range 0.." + std::to_string(kMaterials - 1));
+  return s;
+}
+
+int run_encode(const EncodeArgs& a) {
+  const auto t_start = std::chrono::steady_clock::now();
+  // Everything the user typed is checked before any work or output.
+  if (a.rmax < 0 || a.rmax > kMaxRmax)
+    throw Error("--rmax " + std::to_string(a.rmax) + " out of range 0.." + std::to_string(kMaxRmax));
+  if (a.input.empty() == a.shaded.empty())
+    throw Error("give either an input volume (IN.nii.gz or synthetic:NAME[:N]) or --shaded, not both or neither");
+  if (!a.shaded.empty() && (!a.labels.empty() || !a.materials.empty() || a.resample))
+    throw Error("--shaded: the pair is already classified and shaded; --labels, --materials and --resample do not apply");
+  if (a.window.size() != 2) throw Error("--window needs two percentiles LO HI");
+  if (a.output.size() < 4 || a.output.compare(a.output.size() - 4, 4, ".rbc") != 0)
+    throw Error("-o " + a.output + ": output must end in .rbc");
+
+  ShadedScene scene;
+  Preprocessed pre;
+  const bool from_volume = a.shaded.empty();
+  auto t0 = std::chrono::steady_clock::now();
+  double seconds_load = 0;
+  if (from_volume) {
+    PreprocessOptions po;
+    po.labels_path = a.labels;
+    po.materials = a.materials;
+    po.window_lo_pct = a.window[0];
+    po.window_hi_pct = a.window[1];
+    po.resample = a.resample;
+    po.lights = a.lights;
+    po.ambient = a.ambient;
+    po.threads = a.threads;
+    pre = preprocess(a.input, po);
+    scene = std::move(pre.scene);
+  } else {
+    scene = load_shaded(a);
+    seconds_load = seconds_since(t0);
+  }
+
+  EncodeStats st;
+  const RbcImage img = encode_rbc(scene, a.rmax, &st);
+
+  t0 = std::chrono::steady_clock::now();
+  if (!a.export_dir.empty()) {
+    make_dirs(a.export_dir);
+    const float* sp = pre.spacing;
+    write_nifti_u8(a.export_dir + "/shaded.nii.gz", scene.intensity, sp[0], sp[1], sp[2]);
+    write_nifti_u8(a.export_dir + "/materials.nii.gz", scene.material, sp[0], sp[1], sp[2]);
+  }
+  write_rbc(a.output, img);
+  const double seconds_write = seconds_since(t0);
+
+  // The log: what was done, so a run can be judged without opening the file.
+  const auto& d = pre.input_dims;
+  if (from_volume) {
+    std::printf("source      %s (%dx%dx%d)\n", a.input.c_str(), d[0], d[1], d[2]);
+    if (pre.resampled)
+      std::printf("resampled   box filter to %dx%dx%d, spacing %.3g x %.3g x %.3g\n", img.nx, img.ny, img.nz,
+                  pre.spacing[0], pre.spacing[1], pre.spacing[2]);
+    std::printf("window      %g..%g -> 0..255 (percentiles %g, %g)\n", pre.window.lo, pre.window.hi,
+                a.window[0], a.window[1]);
+    std::printf("materials   %s\n", pre.materials_spec.c_str());
+    for (size_t t = 0; t < pre.materials.size(); ++t)
+      std::printf("  tag %zu     %-12s %zu voxels\n", t, pre.materials[t].name.c_str(), pre.material_voxels[t]);
+    std::printf("  removed   %zu voxels\n", pre.removed_voxels);
+  } else {
+    std::printf("source      shaded pair %s\n", a.shaded.c_str());
+  }
+  std::printf("dimensions  %dx%dx%d, address bits %d,%d,%d, rmax %d\n", img.nx, img.ny, img.nz, img.map.bx,
+              img.map.by, img.map.bz, a.rmax);
+  std::printf("elements    %zu, empty %zu (%.1f%%)\n", st.elements, st.empty_elements,
+              st.elements ? 100.0 * double(st.empty_elements) / double(st.elements) : 0.0);
+  std::printf("memory      %zu bytes image (%zu slots), file %s\n", img.bytes(), img.slots.size(), a.output.c_str());
+  if (!a.export_dir.empty()) std::printf("exported    %s/shaded.nii.gz, %s/materials.nii.gz\n", a.export_dir.c_str(), a.export_dir.c_str());
+  std::printf("time [s]    load %.3f", from_volume ? pre.seconds_load : seconds_load);
+  if (from_volume)
+    std::printf(", resample %.3f, window %.3f, classify %.3f, shade %.3f", pre.seconds_resample,
+                pre.seconds_window, pre.seconds_classify, pre.seconds_shade);
+  std::printf(", encode %.3f, distance %.3f, write %.3f, total %.3f\n", st.seconds_encode, st.seconds_distance,
+              seconds_write, seconds_since(t_start));
+  return 0;
+}
+
+const Registration reg{
+    "encode", "Preprocess a volume (window, classify, shade) and write its RBC memory image (.rbc)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<EncodeArgs>();
+      sub.add_option("input", a->input, "NIfTI volume (.nii, .nii.gz) or synthetic:NAME[:N]");
+      sub.add_option("-o,--output", a->output, "output .rbc file")->required();
+      sub.add_option("--labels", a->labels, "label volume on the same grid (for labels= materials)");
+      sub.add_option("--materials", a->materials,
+                     "materials spec, e.g. skin:range=40-255:surface,brain:labels=1-90:region (docs/preprocessing.md)");
+      sub.add_option("--rmax", a->rmax, "largest skip radius 0..7")->capture_default_str();
+      sub.add_flag("--resample", a->resample, "downsample axes over 256 (box filter) instead of refusing");
+      sub.add_option("--export-shaded", a->export_dir, "also write DIR/shaded.nii.gz and DIR/materials.nii.gz");
+      sub.add_option("--shaded", a->shaded, "encode an already shaded pair: DIR or shaded.nii.gz (with --tags)");
+      sub.add_option("--tags", a->tags, "material tags 0..3 for --shaded FILE");
+      sub.add_option("--window", a->window, "percentiles mapped to 0 and 255")->expected(2)->capture_default_str();
+      sub.add_option("--lights", a->lights, "directional lights 0..16")->capture_default_str();
+      sub.add_option("--ambient", a->ambient, "ambient term 0..1")->capture_default_str();
+      sub.add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
+      return [a] { return run_encode(*a); };
+    }};
+
+}  // namespace
+
+}  // namespace rbcvr::cli
