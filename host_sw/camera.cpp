@@ -85,6 +85,8 @@ void validate_settings(const RaySettings& s) {
   if (!std::isfinite(s.step) || !(s.step >= 1.0 / 256 && s.step <= 16))
     throw Error("rays: step " + format_num(s.step) + " is outside 1/256..16 grid units");
   if (s.block < 1 || s.block > 4096) throw Error("rays: block " + std::to_string(s.block) + " is outside 1..4096");
+  if (!std::isfinite(s.jitter) || s.jitter < 0 || s.jitter > 1)
+    throw Error("rays: jitter " + format_num(s.jitter) + " is outside 0..1");
   auto cue_ok = [](double c) { return std::isfinite(c) && c >= 0 && c <= 1; };
   if (!cue_ok(s.cue_near)) throw Error("rays: cue_near " + format_num(s.cue_near) + " is outside 0..1");
   if (!cue_ok(s.cue_far)) throw Error("rays: cue_far " + format_num(s.cue_far) + " is outside 0..1");
@@ -118,6 +120,11 @@ glm::dvec3 pixel_direction(const CameraBasis& b, int width, int height, int px, 
   const double sx = ((px + 0.5) / width * 2 - 1) * b.tan_half_fov * aspect;
   const double sy = (1 - (py + 0.5) / height * 2) * b.tan_half_fov;
   return glm::normalize(b.forward + sx * b.right + sy * b.up);
+}
+
+double dither_phase(int x, int y) {
+  static constexpr int kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+  return (kBayer[y & 3][x & 3] + 0.5) / 16.0;
 }
 
 std::vector<uint32_t> block_order(int width, int height, int block) {
@@ -186,16 +193,22 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     // spheres of radius k * step around the eye; the clipping is exact integer
     // arithmetic on exactly the positions the VU will compute.
     const int64_t dx = to_fixed(dir.x * s.step), dy = to_fixed(dir.y * s.step), dz = to_fixed(dir.z * s.step);
+    // The grid's origin, shifted by a fraction of a step per pixel when
+    // jittering (an ordered-dither phase that breaks the rings of equal
+    // sample phase on surfaces into a fine pattern).
+    const double phase = s.jitter * dither_phase(int(id % s.width), int(id / s.width));
+    const int64_t ox = ex + std::llround(phase * double(dx)), oy = ey + std::llround(phase * double(dy)),
+                  oz = ez + std::llround(phase * double(dz));
     int64_t k0 = 0, k1 = INT64_MAX / 4;
-    if (!clip_axis(ex, dx, lx, k0, k1) || !clip_axis(ey, dy, ly, k0, k1) || !clip_axis(ez, dz, lz, k0, k1))
+    if (!clip_axis(ox, dx, lx, k0, k1) || !clip_axis(oy, dy, ly, k0, k1) || !clip_axis(oz, dz, lz, k0, k1))
       continue;
     // A ray longer than the 12-bit counter loses its far end.
     k1 = std::min(k1, k0 + kMaxRaypoints - 1);
     RayParams r;
     r.id = id;
-    r.X = uint32_t(ex + k0 * dx);
-    r.Y = uint32_t(ey + k0 * dy);
-    r.Z = uint32_t(ez + k0 * dz);
+    r.X = uint32_t(ox + k0 * dx);
+    r.Y = uint32_t(oy + k0 * dy);
+    r.Z = uint32_t(oz + k0 * dz);
     r.dX = int32_t(dx);
     r.dY = int32_t(dy);
     r.dZ = int32_t(dz);
@@ -205,9 +218,9 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     // Depth cue: linear along the ray, so one increment; rounding is corrected
     // so that the last raypoint's F stays in 0..65535.
     const double len = glm::length(glm::dvec3(dx, dy, dz)) / kOne;  // actual step
-    const int64_t f0 = std::llround(cue(double(k0) * len));
+    const int64_t f0 = std::llround(cue((double(k0) + phase) * len));
     const int64_t last = r.N - 1;
-    int64_t df = last ? std::llround((cue(double(k1) * len) - double(f0)) / double(last)) : 0;
+    int64_t df = last ? std::llround((cue((double(k1) + phase) * len) - double(f0)) / double(last)) : 0;
     while (f0 + last * df < 0) ++df;
     while (f0 + last * df > int64_t(f_max)) --df;
     r.F0 = uint32_t(f0);

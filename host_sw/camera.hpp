@@ -26,6 +26,9 @@ struct RaySettings {
   // point of the volume nearest the eye and cue_far at the farthest, 1.0 being
   // F = 65535 (the multiplier sees F >> 8 = 255).
   double cue_near = 1.0, cue_far = 0.35;
+  // 0: raypoint k of every ray at distance k * step from the eye. j > 0: ray
+  // (x, y) starts its grid j * dither_phase(x, y) of a step further out.
+  double jitter = 0;
 };
 
 struct FrameRays {
@@ -58,6 +61,9 @@ CameraBasis camera_basis(const Camera& cam);
 // Unit direction of the primary ray through the centre of pixel (px, py);
 // py = 0 is the top row.
 glm::dvec3 pixel_direction(const CameraBasis& basis, int width, int height, int px, int py);
+
+// A 4x4 ordered-dither (Bayer) phase in (0, 1) for pixel (x, y).
+double dither_phase(int x, int y);
 
 // Ray ids (y * width + x) in issue order: square blocks of `block` x `block`
 // rays in raster order of blocks, raster order inside a block.

@@ -27,8 +27,8 @@ FrameControls mode_defaults(RenderMode mode) {
     case RenderMode::kSurface:
       // The threshold rejects the faint interpolated fringe around a surface;
       // the landing run lets O take the brightest of a few raypoints past it.
-      c.threshold = 24;
-      c.landing_run = 2;
+      c.threshold = 40;
+      c.landing_run = 4;
       break;
     case RenderMode::kMip:
       c.threshold = 0;

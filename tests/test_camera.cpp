@@ -48,9 +48,11 @@ bool clipping_is_tight(const RayParams& r, const Camera& cam, int nx, int ny, in
       if (p[a] < 0 || p[a] >= lim[a]) return false;
     return true;
   };
-  // Behind the eye: the start is the eye itself (k = 0 of the camera's grid).
-  const bool at_eye = std::llround(cam.eye.x * 65536) == r.X && std::llround(cam.eye.y * 65536) == r.Y &&
-                      std::llround(cam.eye.z * 65536) == r.Z;
+  // Behind the eye: the ray starts at its grid's first raypoint k = 0, which
+  // is the eye itself, or (jittered) less than one step beyond it.
+  const double sx = r.X / 65536.0 - cam.eye.x, sy = r.Y / 65536.0 - cam.eye.y, sz = r.Z / 65536.0 - cam.eye.z;
+  const double step = std::sqrt(double(r.dX) * r.dX + double(r.dY) * r.dY + double(r.dZ) * r.dZ) / 65536.0;
+  const bool at_eye = std::sqrt(sx * sx + sy * sy + sz * sz) <= step + 1e-4;
   return (at_eye || !inside(-1)) && !inside(r.N);
 }
 
@@ -200,6 +202,7 @@ TEST(Camera, EveryRaypointInsideForManyCameras) {
       s.block = 1 + trial % 9;
       s.step = trial % 3 == 0 ? 0.95 : (trial % 3 == 1 ? 0.37 : 2.5);
       s.cue_far = trial % 2 ? 0.0 : 0.5;  // cue 0 at the far end stresses the F >= 0 rule
+      s.jitter = trial % 4 < 2 ? 0.0 : 1.0;
       expect_frame_ok(cam, d[0], d[1], d[2], s, 0);
       ++frames;
     }
@@ -308,4 +311,27 @@ TEST(Camera, DepthCueNeverLeavesRangeAtTheFarCorner) {
     ASSERT_FALSE(fr.rays.empty());
     for (const auto& r : fr.rays) ASSERT_TRUE(all_raypoints_inside(r, 32, 32, 32)) << "trial " << i;
   }
+}
+
+TEST(Camera, JitterShiftsTheGridByLessThanAStep) {
+  Camera cam = default_camera(40, 40, 40);
+  RaySettings plain, jittered;
+  plain.width = plain.height = jittered.width = jittered.height = 16;
+  jittered.jitter = 1;
+  const FrameRays a = setup_rays(cam, 40, 40, 40, plain), b = setup_rays(cam, 40, 40, 40, jittered);
+  ASSERT_EQ(a.rays.size(), b.rays.size());
+  std::set<double> phases;
+  for (size_t i = 0; i < a.rays.size(); ++i) {
+    const RayParams &p = a.rays[i], &q = b.rays[i];
+    ASSERT_EQ(p.id, q.id);
+    EXPECT_EQ(p.dY, q.dY);
+    // Same direction, start moved along the ray by phase in (0, 1) steps
+    // (one raypoint may be lost or the grid re-anchored).
+    const double t = (double(q.Y) - double(p.Y)) / p.dY;
+    const double frac = t - std::floor(t);
+    phases.insert(std::round(frac * 32));
+    EXPECT_TRUE(all_raypoints_inside(q, 40, 40, 40));
+  }
+  EXPECT_GE(phases.size(), 8u) << "the dither uses many phases";
+  EXPECT_THROW(setup_rays(cam, 40, 40, 40, [] { RaySettings s; s.jitter = 2; return s; }()), Error);
 }

@@ -23,7 +23,8 @@ struct RenderArgs {
   std::string source, out_png, stats, export_dir, save_frames;
   std::string eye, target, up, materials, weights = "1,1,1,1,1", cue;
   std::string mode = "surface", backend = "golden", labels, classes;
-  double fov = NAN, step = 0.95;
+  double fov = NAN, step = 0.95, jitter = 1;
+  bool resample = false;
   int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax;
 };
 
@@ -53,6 +54,7 @@ RenderRequest make_request(const RenderArgs& a, const RbcImage& img) {
   req.rays.width = req.rays.height = a.size;
   req.rays.step = a.step;
   req.rays.block = a.block;
+  req.rays.jitter = a.jitter;
   if (!a.cue.empty()) {
     double n, f;
     char tail = 0;
@@ -91,6 +93,8 @@ int run_render(const RenderArgs& a) {
   so.rmax = a.rmax;
   so.preprocess.labels_path = a.labels;
   so.preprocess.materials = a.classes;
+  so.preprocess.resample = a.resample;
+  so.preprocess.threads = a.threads;
   ComposeOptions co;
   co.weights = parse_weights(a.weights);  // bad flags fail before the long work
   co.upscale = a.upscale;
@@ -127,6 +131,8 @@ const Registration reg(
       sub.add_option("--size", a->size, "rays per side")->capture_default_str();
       sub.add_option("--step", a->step, "raypoint distance in grid units")->capture_default_str();
       sub.add_option("--block", a->block, "square screen block edge, in rays")->capture_default_str();
+      sub.add_option("--jitter", a->jitter, "per-pixel dither of the sample grid's phase, 0..1 of a step")
+          ->capture_default_str();
       sub.add_option("--depth-cue", a->cue, "cue factors NEAR,FAR at the nearest and farthest point (default 1,0.35)");
       sub.add_option("--backend", a->backend, "VU backend (golden, hls, ...)")->capture_default_str();
       sub.add_option("--threads", a->threads, "threads (0 = all cores)")->capture_default_str();
@@ -139,7 +145,8 @@ const Registration reg(
       sub.add_option("--rmax", a->rmax, "distance-coding radius when encoding a NIfTI or synthetic source")
           ->capture_default_str();
       sub.add_option("--labels", a->labels, "label volume for classification (NIfTI sources)");
-      sub.add_option("--classes", a->classes, "classification spec (docs/preprocessing.md)");
+      sub.add_option("--classes", a->classes, "classification spec for NIfTI sources (docs/preprocessing.md)");
+      sub.add_flag("--resample", a->resample, "downsample axes over 256 (NIfTI sources)");
       return [a] { return run_render(*a); };
     });
 
