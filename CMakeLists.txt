@@ -48,6 +48,8 @@ if(RBCVR_HLS_SOURCES)
   add_library(rbcvr_hls STATIC ${RBCVR_HLS_SOURCES})
   target_include_directories(rbcvr_hls PUBLIC hls)
   target_link_libraries(rbcvr_hls PUBLIC rbcvr_host)
+  # hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.
+  target_compile_options(rbcvr_hls PRIVATE -Wno-unknown-pragmas)
   set(RBCVR_HLS_LIB rbcvr_hls)
 endif()
 

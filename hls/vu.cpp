@@ -1,0 +1,287 @@
+// The Visualization Unit's clock edge. docs/hls_vu.md has the pipeline:
+//
+//   clock  c    AS   request (address, cell) on the element port
+//          c+k  AS   response sampled: skip code -> increment SRAM -> next
+//                    position, F, counter; next request registered;
+//                G0  element decoded into stage 0, material RAM read, weight
+//                    address assembled into the PROM address register
+//   c+k+1  G1   PROM reads (stage 1 waits for its data)
+//   c+k+2  G2   multiplier pass 1: C = Cu - (w*dC+128)>>8, threshold compare
+//   c+k+3  G3   multiplier pass 2: I = (C*cue+128)>>8
+//   c+k+4  RT   retire: accumulate / opaque max / landing, statistics
+//
+// k is the memory latency (>= 1 clock); the next request is presented in
+// clock c+k+1, so a raypoint occupies the address loop k+1 clocks whatever
+// its class, and the greyvalue stages of one raypoint overlap the fetch of
+// the next.
+#include "vu.hpp"
+
+// The #pragma HLS lines are for an HLS tool; CMakeLists.txt compiles hls/ with
+// -Wno-unknown-pragmas so that a C++ compiler ignores them quietly.
+
+namespace hls {
+
+void Vu::reset() {
+  q_ = Regs{};
+  q_.threshold = 0;
+  q_.landing = 0;
+  q_.wbank = 0;
+  q_.abank = 1;
+  for (int b = 0; b < 2; ++b) {
+    for (int s = 0; s < kSkipEntries; ++s) {
+      inc_x_[b][s] = 0;
+      inc_y_[b][s] = 0;
+      inc_z_[b][s] = 0;
+      inc_f_[b][s] = 0;
+      inc_m_[b][s] = 1;
+    }
+  }
+}
+
+VuOut Vu::out() const {
+  VuOut o;
+  o.shadow_free = !q_.pending;
+  o.idle = !q_.running;
+  o.req_valid = q_.req_valid;
+  o.req_addr = q_.req_addr;
+  o.req_x = q_.req_x;
+  o.req_y = q_.req_y;
+  o.req_z = q_.req_z;
+  o.rsp_ready = true;
+  o.prom_addr = q_.prom_addr;
+  o.res_valid = q_.res_valid;
+  o.res_id = q_.res_id;
+  for (int t = 0; t < kMaterialsHw; ++t) o.res_acc[t] = q_.res_acc[t];
+  o.res_opaque = q_.res_opaque;
+  o.res_landed = q_.res_landed;
+  for (int k = 0; k < kStatCounters; ++k) o.res_count[k] = q_.res_count[k];
+  o.err_mult_hazard = q_.err_mult_hazard;
+  o.err_protocol = q_.err_protocol;
+  return o;
+}
+
+void Vu::tick(const VuIn& in) {
+#pragma HLS PIPELINE II=1
+#pragma HLS INTERFACE mode=ap_none port=in
+#pragma HLS ARRAY_PARTITION variable=q_.acc complete
+#pragma HLS ARRAY_PARTITION variable=q_.count complete
+#pragma HLS ARRAY_PARTITION variable=q_.prop complete
+#pragma HLS BIND_STORAGE variable=inc_x_ type=ram_2p impl=lutram
+#pragma HLS BIND_STORAGE variable=inc_y_ type=ram_2p impl=lutram
+#pragma HLS BIND_STORAGE variable=inc_z_ type=ram_2p impl=lutram
+#pragma HLS BIND_STORAGE variable=inc_f_ type=ram_2p impl=lutram
+#pragma HLS BIND_STORAGE variable=inc_m_ type=ram_2p impl=lutram
+  const Regs& q = q_;
+  Regs d = q_;
+
+  // ---------------- Retire (RT): stage 3 leaves the pipeline ----------------
+  if (q.st3.valid && q.st3.r > q.limit) {  // r <= limit: beyond the landing run, squashed
+    d.count[0] = q.count[0] + 1;
+    if (q.st3.empty) {
+      d.count[1] = q.count[1] + 1;
+    } else if (q.st3.discard) {
+      d.count[2] = q.count[2] + 1;
+    } else if (q.st3.below) {
+      d.count[3] = q.count[3] + 1;
+    } else {
+      d.count[4] = q.count[4] + 1;
+      if (!q.st3.opaque) {
+        d.acc[q.st3.tag.to_int()] = sat_add(q.acc[q.st3.tag.to_int()], q.st3.i);
+      } else {
+        if (q.st3.i > q.opq) d.opq = q.st3.i;
+        if (!q.landed) {
+          // The landing run counts raypoints after this one: those issued with
+          // r >= r_land - L are inside it, so the limit is max(0, r_land - L - 1).
+          d.landed = true;
+          const sintw<14> lim = q.st3.r - q.landing - 1;
+          d.limit = lim < 0 ? cnt_t(0) : cnt_t(lim);
+        }
+      }
+    }
+  }
+
+  // ---------------- The shared multiplier (G2 pass 1 / G3 pass 2) ----------
+  const bool pass1 = q.st1.valid && !q.st1.empty && !q.st1.discard;
+  const bool pass2 = q.st2.valid && !q.st2.empty && !q.st2.discard && !q.st2.below;
+  if (pass1 && pass2) d.err_mult_hazard = true;
+  const grey_t mul_a = pass2 ? q.st2.c : grey_t(in.prom_data);
+  const grey_t mul_b = pass2 ? q.st2.cue : q.st1.dc;
+  const grey_t product = mul8r(mul_a, mul_b);
+
+  // G3: depth cueing.
+  d.st3 = q.st2;
+  if (pass2) d.st3.i = product;
+
+  // G2: interpolation and threshold.
+  d.st2 = q.st1;
+  if (pass1) {
+    const sintw<10> c = q.st1.cu - product;  // may be negative when dC > Cu
+    d.st2.below = c < q.threshold;
+    d.st2.c = grey_t(c);
+  }
+
+  // G1: waiting for the PROM.
+  d.st1 = q.st0;
+
+  // ---------------- Address sequencer and G0 --------------------------------
+  d.st0.valid = false;
+  if (in.rsp_valid && !q.outstanding) d.err_protocol = true;
+  if (in.rsp_valid && q.outstanding) {
+    const elem_t e = in.rsp_data;
+    const grey_t cu = e.slc<8>(0);
+    const bool empty = cu == 0;
+    // Skip code of the ray's octant (empty elements only).
+    const uintw<5> skip_lsb = uintw<5>(8) + uintw<5>(q.octant) * uintw<2>(3);
+    const uintw<3> s = empty ? uintw<3>(e.slc<3>(skip_lsb.to_int())) : uintw<3>(0);
+    const int bank = q.abank.to_int();
+    const int si = s.to_int();
+    const pos_t nx = q.px + inc_x_[bank][si];
+    const pos_t ny = q.py + inc_y_[bank][si];
+    const pos_t nz = q.pz + inc_z_[bank][si];
+    const cue_t nf = q.f + inc_f_[bank][si];
+    const cnt_t m = inc_m_[bank][si];
+    const cnt_t rn = q.r > m ? cnt_t(q.r - m) : cnt_t(0);
+    d.outstanding = false;
+    d.px = nx;
+    d.py = ny;
+    d.pz = nz;
+    d.f = nf;
+    d.r = rn;
+    if (rn > q.limit) {
+      d.req_valid = true;
+      d.req_x = nx.slc<8>(16);
+      d.req_y = ny.slc<8>(16);
+      d.req_z = nz.slc<8>(16);
+      d.req_addr = element_address(q.base, q.bx, q.by, q.bz, d.req_x, d.req_y, d.req_z);
+    }
+
+    // G0: decode the element into stage 0 and assemble the weight address.
+    const uintw<2> tag = e.slc<2>(28);
+    const uintw<2> prop = q.prop[tag.to_int()];
+    Stage g;
+    g.valid = true;
+    g.empty = empty;
+    g.discard = !empty && prop != kPropOpaque && prop != kPropTranslucent;
+    g.below = false;
+    g.opaque = prop == kPropOpaque;
+    g.tag = tag;
+    g.cu = cu;
+    g.dc = e.slc<8>(8);
+    g.c = 0;
+    g.i = 0;
+    g.cue = q.f.slc<8>(8);
+    g.r = q.r;
+    d.st0 = g;
+    const bool x0 = q.px[16];
+    const grey_t d8 = x0 ? e.slc<8>(20) : e.slc<8>(16);
+    prom_addr_t pa = 0;
+    pa.set_slc(12, d8);
+    pa.set_slc(8, q.pz.slc<4>(12));
+    pa.set_slc(4, q.py.slc<4>(12));
+    pa.set_slc(0, q.px.slc<4>(12));
+    d.prom_addr = pa;
+  }
+  // Request handshake.
+  if (q.req_valid && in.req_ready) {
+    d.req_valid = false;
+    d.outstanding = true;
+  }
+
+  // ---------------- Result port and ray end / start -------------------------
+  bool res_free = !q.res_valid;
+  if (q.res_valid && in.res_ready) {
+    d.res_valid = false;
+    res_free = true;
+  }
+  // The ray ends when nothing is being fetched and the pipeline has drained
+  // (the retire above is the last stage-3 raypoint's).
+  const bool drained = !q.req_valid && !q.outstanding && !q.st0.valid && !q.st1.valid && !q.st2.valid &&
+                       !q.st3.valid;
+  bool ending = false;
+  if (q.running && drained && res_free) {
+    ending = true;
+    d.running = false;
+    d.res_valid = true;
+    d.res_id = q.id;
+    for (int t = 0; t < kMaterialsHw; ++t) d.res_acc[t] = q.acc[t];
+    d.res_opaque = q.opq;
+    d.res_landed = q.landed;
+    for (int k = 0; k < kStatCounters; ++k) d.res_count[k] = q.count[k];
+  }
+  if (q.pending && (!q.running || ending)) {
+    // Start: the shadow set becomes the active ray; the SRAM banks swap.
+    d.pending = false;
+    d.running = true;
+    d.id = q.sh_id;
+    d.octant = q.sh_octant;
+    d.abank = q.wbank;
+    d.wbank = q.abank;
+    d.px = q.sh_x;
+    d.py = q.sh_y;
+    d.pz = q.sh_z;
+    d.f = q.sh_f;
+    d.r = q.sh_n;
+    d.limit = 0;
+    d.landed = false;
+    d.opq = 0;
+    for (int t = 0; t < kMaterialsHw; ++t) d.acc[t] = 0;
+    for (int k = 0; k < kStatCounters; ++k) d.count[k] = 0;
+    d.req_valid = q.sh_n > 0;
+    d.req_x = q.sh_x.slc<8>(16);
+    d.req_y = q.sh_y.slc<8>(16);
+    d.req_z = q.sh_z.slc<8>(16);
+    d.req_addr = element_address(q.base, q.bx, q.by, q.bz, d.req_x, d.req_y, d.req_z);
+  }
+
+  // ---------------- Host register port --------------------------------------
+  if (in.wr_valid) {
+    const int a = in.wr_addr.to_int();
+    const uintw<32> v = in.wr_data;
+    if (a == kRegBase) {
+      d.base = v;
+    } else if (a == kRegBits) {
+      d.bx = v.slc<4>(0);
+      d.by = v.slc<4>(4);
+      d.bz = v.slc<4>(8);
+    } else if (a == kRegThreshold) {
+      d.threshold = v.slc<8>(0);
+    } else if (a == kRegLanding) {
+      d.landing = v.slc<12>(0);
+    } else if (a == kRegMaterials) {
+      for (int t = 0; t < kMaterialsHw; ++t) d.prop[t] = v.slc<2>(2 * t);
+    } else if (!q.pending) {  // the shadow set is locked while a start is pending
+      if (a == kRegId) {
+        d.sh_id = v;
+      } else if (a == kRegX) {
+        d.sh_x = v;
+      } else if (a == kRegY) {
+        d.sh_y = v;
+      } else if (a == kRegZ) {
+        d.sh_z = v;
+      } else if (a == kRegF0) {
+        d.sh_f = v;
+      } else if (a == kRegCount) {
+        d.sh_n = v.slc<12>(0);
+        d.sh_octant = v.slc<3>(12);
+      } else if (a == kRegStart) {
+        d.pending = true;
+      } else if (a >= kRegIncBase) {
+        // One SRAM write port; the bank written is never the bank being read.
+        const int s = (a - kRegIncBase) >> 3;
+        const int field = (a - kRegIncBase) & 7;
+        const int wb = q.wbank.to_int();
+        if (s < kSkipEntries) {
+          if (field == kIncX) inc_x_[wb][s] = v;
+          if (field == kIncY) inc_y_[wb][s] = v;
+          if (field == kIncZ) inc_z_[wb][s] = v;
+          if (field == kIncF) inc_f_[wb][s] = v;
+          if (field == kIncM) inc_m_[wb][s] = v;
+        }
+      }
+    }
+  }
+
+  q_ = d;
+}
+
+}  // namespace hls

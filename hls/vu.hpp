@@ -1,0 +1,213 @@
+// The Visualization Unit (paper section 6.2, figures 11 and 12) as a clocked,
+// synthesizable model: one call of tick() is one clock edge. All outputs are
+// registers (out() returns the *_q values); tick() samples the inputs, computes
+// every register's next value (*_d) from the current ones and the inputs, and
+// then commits them, so several units can be evaluated in any order within a
+// clock as long as all inputs are gathered from out() before anyone ticks.
+//
+// docs/hls_vu.md describes the ports, the register map, the pipeline and the
+// clocks per raypoint class. The function is DESIGN.md section 9, bit for bit
+// the same as host_sw/golden_vu.hpp (tests/test_hls_*.cpp prove it).
+//
+// Synthesizable subset: bit-accurate types from bits.hpp, static arrays,
+// bounded loops, no heap, no STL containers, no recursion, no exceptions, no
+// virtual calls (checked by tests/test_hls_rules.cpp).
+#pragma once
+#include <cstdint>
+
+#include "bits.hpp"
+
+namespace hls {
+
+// --- Widths (DESIGN.md sections 3, 8, 9) ------------------------------------
+using pos_t = uintw<24>;    // 8.16 unsigned position, wraps
+using inc_t = uintw<24>;    // m[s] * dX modulo 2^24 (adding it wraps like a signed step)
+using cue_t = uintw<16>;    // depth-cue factor; only bits 15:8 are ever used, so 16 bits suffice
+using cnt_t = uintw<12>;    // raypoint counter and the per-ray statistics counters (<= N <= 4095)
+using acc_t = uintw<20>;    // saturating accumulator
+using grey_t = uintw<8>;    // intensities, weights, depth-cue multiplier input
+using elem_t = uintw<32>;   // code element
+using addr_t = uintw<32>;   // PCI byte address
+using prom_addr_t = uintw<20>;
+using regaddr_t = uintw<7>;
+
+inline constexpr int kSkipEntries = 8;
+inline constexpr int kMaterialsHw = 4;
+inline constexpr int kStatCounters = 5;  // visited, empty, discarded, below, full
+
+// --- Host register map (word addresses on the register write port) ----------
+// Per frame (written while the unit is idle):
+inline constexpr int kRegBase = 0;       // byte address of the memory image
+inline constexpr int kRegBits = 1;       // bx[3:0] | by[7:4] | bz[11:8]
+inline constexpr int kRegThreshold = 2;  // T[7:0]
+inline constexpr int kRegLanding = 3;    // L[11:0]
+inline constexpr int kRegMaterials = 4;  // P[t] in bits 2t+1:2t
+// Per ray (a shadow set, written while out().shadow_free; START hands it over):
+inline constexpr int kRegId = 8;         // tag returned with the result
+inline constexpr int kRegX = 9;          // 8.16
+inline constexpr int kRegY = 10;
+inline constexpr int kRegZ = 11;
+inline constexpr int kRegF0 = 12;        // bits 15:0 of F0
+inline constexpr int kRegCount = 13;     // N[11:0] | octant[14:12]
+inline constexpr int kRegStart = 15;     // any write: the shadow set is complete
+// Increment SRAM (figure 12): 32 + 8*s + field, field 0..4 = m*dX, m*dY, m*dZ, m*dF, m.
+inline constexpr int kRegIncBase = 32;
+inline constexpr int kIncX = 0, kIncY = 1, kIncZ = 2, kIncF = 3, kIncM = 4;
+
+// Material property codes (P[t]); 0 and 3 discard.
+inline constexpr int kPropOpaque = 1;
+inline constexpr int kPropTranslucent = 2;
+
+// --- Ports ------------------------------------------------------------------
+struct VuIn {
+  // Host register port: one posted write per clock.
+  bool wr_valid = false;
+  regaddr_t wr_addr;
+  uintw<32> wr_data;
+  // Code-element request channel: a transfer happens in a clock where
+  // out().req_valid and req_ready are both high.
+  bool req_ready = false;
+  // Code-element response channel (the unit is always ready: rsp_ready = 1).
+  bool rsp_valid = false;
+  elem_t rsp_data;
+  // Weight PROM: data for the address the unit presented in the previous clock.
+  grey_t prom_data;
+  // Result channel: a transfer happens when res_valid and res_ready are high.
+  bool res_ready = false;
+};
+
+struct VuOut {
+  bool shadow_free = true;  // the per-ray shadow registers may be written
+  bool idle = true;         // no ray in progress
+  // Code-element request: byte address base + 4*Omega and the cell coordinates
+  // (the cache takes the block coordinates, cell >> 1, and the MDRP distance).
+  bool req_valid = false;
+  addr_t req_addr;
+  uintw<8> req_x, req_y, req_z;
+  bool rsp_ready = true;
+  // Weight PROM address port.
+  prom_addr_t prom_addr;
+  // Result.
+  bool res_valid = false;
+  uintw<32> res_id;
+  acc_t res_acc[kMaterialsHw];
+  grey_t res_opaque;
+  bool res_landed = false;
+  cnt_t res_count[kStatCounters];  // visited, empty, discarded, below, full
+  // Sticky error flags, never set in correct operation (tests check them).
+  bool err_mult_hazard = false;  // two multiplier passes wanted in one clock
+  bool err_protocol = false;     // a response arrived with no request outstanding
+};
+
+// The 8x8 -> 8 multiplier of the greyvalue processor, with rounding:
+// (a*b + 128) >> 8. One instance; tick() uses it twice per full raypoint.
+inline grey_t mul8r(grey_t a, grey_t b) {
+  const uintw<16> p = a * b;          // full 16-bit product
+  const uintw<17> r = p + uintw<8>(128);
+  return grey_t(r >> 8);
+}
+
+// 20-bit saturating accumulate.
+inline acc_t sat_add(acc_t acc, grey_t i) {
+  const uintw<21> s = acc + i;
+  return s > acc_t::max_value() ? acc_t(acc_t::max_value()) : acc_t(s);
+}
+
+// The element address of cell (x, y, z): base + 4*Omega, Omega of DESIGN.md
+// section 6 for per-axis widths bx, by, bz (2..8).
+inline addr_t element_address(addr_t base, uintw<4> bx, uintw<4> by, uintw<4> bz, uintw<8> x, uintw<8> y,
+                              uintw<8> z) {
+  const uintw<3> sx = bx - 1, sy = by - 1, sz = bz - 1;  // high-part widths
+  const uintw<8> ones = 0xFF;
+  const uintw<7> xh = (x >> 1) & ~(ones << sx);
+  const uintw<7> yh = (y >> 1) & ~(ones << sy);
+  const uintw<7> zh = (z >> 1) & ~(ones << sz);
+  uintw<23> omega = zh;
+  omega = (omega << sy) | yh;
+  omega = (omega << sx) | xh;
+  omega = (omega << 2) | concat(z.slc<1>(0), y.slc<1>(0));
+  const uintw<25> offset = uintw<25>(omega) << 2;
+  return addr_t(base + offset);
+}
+
+class Vu {
+ public:
+  Vu() { reset(); }
+  void reset();
+  // Registered outputs of the current clock.
+  VuOut out() const;
+  // One clock edge.
+  void tick(const VuIn& in);
+
+ private:
+  // One raypoint in the greyvalue pipeline.
+  struct Stage {
+    bool valid = false;
+    bool empty = false;    // empty element (skip)
+    bool discard = false;  // material invalid
+    bool below = false;    // interpolated value under the threshold (from stage 2 on)
+    bool opaque = false;   // material opaque (else translucent)
+    uintw<2> tag;
+    grey_t cu, dc;         // element fields (stages 0, 1)
+    grey_t c;              // interpolated intensity (stage 2)
+    grey_t i;              // depth-cued intensity (stage 3)
+    grey_t cue;            // F[15:8] of the raypoint
+    cnt_t r;               // raypoint counter value when the raypoint was issued
+  };
+
+  struct Regs {
+    // Per-frame registers.
+    addr_t base;
+    uintw<4> bx, by, bz;
+    grey_t threshold;
+    cnt_t landing;
+    uintw<2> prop[kMaterialsHw];
+    // Per-ray shadow registers and the increment-SRAM bank pointers.
+    uintw<32> sh_id;
+    pos_t sh_x, sh_y, sh_z;
+    cue_t sh_f;
+    cnt_t sh_n;
+    uintw<3> sh_octant;
+    bool pending;     // shadow set complete, waiting for the unit
+    uintw<1> wbank;   // SRAM bank the host writes
+    uintw<1> abank;   // SRAM bank the active ray reads
+    // Active ray.
+    bool running;
+    uintw<32> id;
+    uintw<3> octant;
+    // Address sequencer: the raypoint being fetched.
+    pos_t px, py, pz;
+    cue_t f;
+    cnt_t r;          // raypoints left, counting the one being fetched
+    cnt_t limit;      // raypoints with r <= limit lie beyond the landing run
+    bool req_valid;   // request presented, not yet accepted
+    bool outstanding; // request accepted, response pending
+    addr_t req_addr;
+    uintw<8> req_x, req_y, req_z;
+    // PROM address register and the greyvalue pipeline.
+    prom_addr_t prom_addr;
+    Stage st0, st1, st2, st3;
+    // Greyvalue processor results.
+    acc_t acc[kMaterialsHw];
+    grey_t opq;
+    bool landed;
+    cnt_t count[kStatCounters];
+    // Result register.
+    bool res_valid;
+    uintw<32> res_id;
+    acc_t res_acc[kMaterialsHw];
+    grey_t res_opaque;
+    bool res_landed;
+    cnt_t res_count[kStatCounters];
+    // Sticky errors.
+    bool err_mult_hazard, err_protocol;
+  };
+
+  Regs q_;
+  // Increment SRAMs, two banks of 8 entries (figure 12); written by the host port.
+  inc_t inc_x_[2][kSkipEntries], inc_y_[2][kSkipEntries], inc_z_[2][kSkipEntries];
+  cue_t inc_f_[2][kSkipEntries];
+  cnt_t inc_m_[2][kSkipEntries];
+};
+
+}  // namespace hls
