@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "encoder.hpp"
 #include "error.hpp"
+#include "file_io.hpp"
+#include "preprocess.hpp"
+#include "support.hpp"
 #include "table1.hpp"
 #include "weight_table.hpp"
 
@@ -108,4 +112,51 @@ TEST(Table1, WritesJsonAndMarkdown) {
   EXPECT_NE(md.find("1,058,672"), std::string::npos);
   EXPECT_NE(md.find("| far (Figure 14a) | manhattan |"), std::string::npos);
   EXPECT_NE(md.find("walk-through"), std::string::npos);
+}
+
+TEST(Table1, Ch2ManhattanBeatsAddressMapping) {
+  // The paper's claim for its cache on a real head: at the far and the
+  // magnified view the Manhattan index hits far more often than the address
+  // index of the same capacity, and magnifying raises the hit ratio.
+  const std::string ch2 = test::ch2_path();
+  if (ch2.empty()) GTEST_SKIP() << "mricron's ch2.nii.gz is not installed";
+  PreprocessOptions po;
+  po.threads = 2;
+  const RbcImage img = encode_rbc(preprocess(ch2, po).scene, 3);
+  Table1Settings s;
+  s.threads = 2;  // the paper's 256x256 rays: hit ratios depend on the ray density
+  for (int row = 0; row < 2; ++row) {
+    const Camera cam = row == 0 ? far_view(img.nx, img.ny, img.nz) : magnified_view(img.nx, img.ny, img.nz);
+    const ViewResult v = measure_view(img, weight_table().data(), "ch2", cam, s);
+    const double m = v.cache(CacheKind::kManhattan).one_vu.counts.hit_ratio();
+    const double a = v.cache(CacheKind::kDirectAddress).one_vu.counts.hit_ratio();
+    EXPECT_GT(m, a + 0.1) << (row ? "magnified" : "far");
+    EXPECT_GT(m, row == 0 ? 0.4 : 0.7);
+    EXPECT_GE(v.cache(CacheKind::kLru).one_vu.counts.hit_ratio(), m);
+    // Most of a thresholded head's raypoints are in empty space (the paper: 76% and 53%).
+    EXPECT_GT(double(v.counts.empty), 0.4 * double(v.counts.raypoints));
+  }
+}
+
+TEST(Table1, CommandWritesJsonAndMarkdown) {
+  const std::string dir = test::temp_dir("table1_cli");
+  const std::string prefix = dir + "/t1";
+  std::string log;
+  ASSERT_EQ(test::run_command(std::string(RBCVR_CLI) + " table1 --rbc " + test::data_path("vectors/scene.rbc") +
+                                  " --size 32 --sweep 2 --threads 2 -o " + prefix,
+                              &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("| paper Figure 14b |"), std::string::npos) << log;
+  const auto j = nlohmann::json::parse(read_file(prefix + ".json"));
+  EXPECT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["settings"]["width"], 32);
+  EXPECT_FALSE(read_file(prefix + ".md").empty());
+  // A bad option fails before any work, naming itself, and writes nothing.
+  ASSERT_EQ(test::run_command(std::string(RBCVR_CLI) + " table1 --rbc " + test::data_path("vectors/scene.rbc") +
+                                  " --threshold 300 -o " + dir + "/bad",
+                              &log),
+            1);
+  EXPECT_NE(log.find("--threshold 300"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.json"));
 }
