@@ -34,7 +34,15 @@ RefSample ref_sample(const ShadedScene& scene, double x, double y, double z) {
   return s;
 }
 
-RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& f, const RayParams& ray) {
+namespace {
+// The centre of the 4-bit interval holding the fraction of u (DESIGN.md section 7).
+double snap_offset(double u) {
+  const double cell = std::floor(u);
+  return cell + (std::floor((u - cell) * 16) + 0.5) / 16;
+}
+}  // namespace
+
+RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& f, const RayParams& ray, const RefOptions& opt) {
   RefRayResult out;
   out.id = ray.id;
   const double x0 = ray.X, y0 = ray.Y, z0 = ray.Z, dx = ray.dX, dy = ray.dY, dz = ray.dZ;
@@ -43,7 +51,13 @@ RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& f, const RayPa
   for (int k = 0; remaining > 0; ++k, --remaining) {
     // The same sample grid as golden's fixed point, without its quantisation:
     // golden's skips land on this grid too (DESIGN.md section 8).
-    const RefSample s = ref_sample(scene, (x0 + k * dx) * inv, (y0 + k * dy) * inv, (z0 + k * dz) * inv);
+    double px = (x0 + k * dx) * inv, py = (y0 + k * dy) * inv, pz = (z0 + k * dz) * inv;
+    if (opt.offsets_4bit) {
+      px = snap_offset(px);
+      py = snap_offset(py);
+      pz = snap_offset(pz);
+    }
+    const RefSample s = ref_sample(scene, px, py, pz);
     ++out.count.visited;
     if (s.empty) {
       ++out.count.empty;
@@ -59,7 +73,8 @@ RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& f, const RayPa
       continue;
     }
     ++out.count.full;
-    const double cue = (double(ray.F0) + double(k) * double(ray.dF)) * inv;  // F in 0..1
+    double cue = (double(ray.F0) + double(k) * double(ray.dF)) * inv;  // F in 0..1
+    if (opt.cue_8bit) cue = std::floor(cue * 256) / 256;
     const double intensity = s.c * cue;
     if (prop == kTranslucent) {
       out.acc[s.material] += intensity;
@@ -75,9 +90,9 @@ RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& f, const RayPa
 }
 
 std::vector<RefRayResult> ref_render(const ShadedScene& scene, const FrameParams& frame,
-                                     const std::vector<RayParams>& rays, int threads) {
+                                     const std::vector<RayParams>& rays, int threads, const RefOptions& options) {
   std::vector<RefRayResult> out(rays.size());
-  parallel_for(rays.size(), threads, [&](size_t i) { out[i] = ref_ray(scene, frame, rays[i]); });
+  parallel_for(rays.size(), threads, [&](size_t i) { out[i] = ref_ray(scene, frame, rays[i], options); });
   return out;
 }
 

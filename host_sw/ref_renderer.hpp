@@ -30,11 +30,20 @@ struct RefSample {
 };
 RefSample ref_sample(const ShadedScene& scene, double x, double y, double z);
 
-RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& frame, const RayParams& ray);
+// Knobs that put one of golden's approximations back into ref, one at a time,
+// so docs/accuracy.md can say which of them limits the image. All off = ref.
+struct RefOptions {
+  bool offsets_4bit = false;  // cell offsets snapped to the centre of their 4-bit interval (the PROM)
+  bool cue_8bit = false;      // depth cue F >> 8 in 8 bits, as golden's multiplier sees it
+};
+
+RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& frame, const RayParams& ray,
+                     const RefOptions& options = {});
 
 // Every ray, in parallel; results[i] belongs to rays[i].
 std::vector<RefRayResult> ref_render(const ShadedScene& scene, const FrameParams& frame,
-                                     const std::vector<RayParams>& rays, int threads = 0);
+                                     const std::vector<RayParams>& rays, int threads = 0,
+                                     const RefOptions& options = {});
 
 // The same result in golden's integer form, so the composition that turns
 // golden's per-material frames into an image applies unchanged: accumulators

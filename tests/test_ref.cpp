@@ -199,3 +199,33 @@ TEST(Ref, GoldenAgreesWithRefOnABall) {
   EXPECT_GT(psnr(pg, pr), 35.0);
   EXPECT_GT(ssim(pg, pr), 0.95);
 }
+
+TEST(Ref, OptionsPutGoldensQuantisationBack) {
+  // The slab of TranslucentSlabWithExactDepthCueing, with the depth cue seen in
+  // 8 bits and the offsets snapped to their 4-bit interval centres.
+  const int n = 32;
+  ShadedScene s = empty_scene(n);
+  for (int z = 10; z <= 20; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) s.intensity(x, y, z) = 200;
+  FrameParams f;
+  for (auto& m : f.materials) m = kTranslucent;
+  const RayParams ray = z_ray(7, 9, 0.4, 0.95, 30, 0xFF00, -0x0530);
+  RefOptions o;
+  o.cue_8bit = true;
+  o.offsets_4bit = true;
+  const RefRayResult r = ref_ray(s, f, ray, o);
+  double expected = 0;
+  for (int k = 0; k < 30; ++k) {
+    const double z = (double(ray.Z) + k * double(ray.dZ)) / 65536.0;
+    const double zs = std::floor(z) + (std::floor((z - std::floor(z)) * 16) + 0.5) / 16;
+    double c = 0;
+    if (zs > 9 && zs < 10) c = 200 * (zs - 9);
+    else if (zs >= 10 && zs <= 20) c = 200;
+    else if (zs > 20 && zs < 21) c = 200 * (21 - zs);
+    const uint32_t fq = uint32_t(int64_t(ray.F0) + int64_t(k) * ray.dF);
+    expected += c * double(fq >> 8) / 256.0;
+  }
+  EXPECT_NEAR(r.acc[0], expected, 1e-6);
+  EXPECT_GT(std::abs(r.acc[0] - ref_ray(s, f, ray).acc[0]), 1.0);  // the options do change the answer
+}
