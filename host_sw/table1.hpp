@@ -31,7 +31,7 @@ inline constexpr PaperRow kPaperTable1[2] = {
 struct Table1Settings {
   RaySettings rays;               // 256x256, step 0.95, 8x8 screen blocks
   uint8_t threshold = 40;         // the surface's threshold T
-  uint16_t landing_run = 2;       // L: a few raypoints past the surface
+  uint16_t landing_run = 4;       // L: a few raypoints past the surface (render's surface mode)
   int lines = kCacheLines;
   int threads = 0;
   int sweep_steps = 8;            // views from far to walk-through

@@ -20,7 +20,7 @@ namespace {
 struct Table1Args {
   std::string source = "/usr/share/mricron/templates/ch2.nii.gz";
   std::string rbc, prefix;
-  int size = 256, rmax = kDefaultRmax, threshold = 40, landing = 2, sweep = 8, lines = kCacheLines, threads = 0;
+  int size = 256, rmax = kDefaultRmax, threshold = 40, landing = 4, sweep = 8, lines = kCacheLines, threads = 0;
   double step = 0.95;
 };
 
