@@ -44,14 +44,12 @@ target_link_libraries(rbcvr_host PUBLIC rbcvr_tables Threads::Threads glm::glm
 
 # The synthesizable HLS-style Visualization Unit.
 file(GLOB RBCVR_HLS_SOURCES CONFIGURE_DEPENDS hls/*.cpp)
-if(RBCVR_HLS_SOURCES)
-  add_library(rbcvr_hls STATIC ${RBCVR_HLS_SOURCES})
-  target_include_directories(rbcvr_hls PUBLIC hls)
-  target_link_libraries(rbcvr_hls PUBLIC rbcvr_host)
-  # hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.
-  target_compile_options(rbcvr_hls PRIVATE -Wno-unknown-pragmas)
-  set(RBCVR_HLS_LIB rbcvr_hls)
-endif()
+add_library(rbcvr_hls STATIC ${RBCVR_HLS_SOURCES})
+target_include_directories(rbcvr_hls PUBLIC hls)
+target_link_libraries(rbcvr_hls PUBLIC rbcvr_host)
+# hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.
+target_compile_options(rbcvr_hls PRIVATE -Wno-unknown-pragmas)
+set(RBCVR_HLS_LIB rbcvr_hls)
 
 add_executable(gen_weights tables/gen_weights.cpp)
 target_link_libraries(gen_weights PRIVATE rbcvr_tables rbcvr_host)

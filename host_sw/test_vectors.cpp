@@ -53,6 +53,10 @@ std::vector<RayParams> unpack_rays(const std::vector<uint8_t>& bytes, const std:
     if (r.N < 1 || r.N > kMaxRaypoints)
       throw Error(what + ": ray " + std::to_string(i) + " (id " + std::to_string(r.id) + "): N " +
                   std::to_string(r.N) + " out of range 1..4095");
+    for (int s = 0; s < kSkipCodes; ++s)
+      if (r.m[s] < 1 || r.m[s] > kMaxRaypoints)
+        throw Error(what + ": ray " + std::to_string(i) + " (id " + std::to_string(r.id) + "): m[" +
+                    std::to_string(s) + "] " + std::to_string(r.m[s]) + " out of range 1..4095");
     if (r.octant > 7)
       throw Error(what + ": ray " + std::to_string(i) + ": octant " + std::to_string(r.octant) + " out of range 0..7");
   }

@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "error.hpp"
+#include "hls_backend.hpp"
 
 namespace rbcvr::cli {
 std::vector<Command>& commands() {
@@ -16,6 +17,7 @@ std::vector<Command>& commands() {
 
 int main(int argc, char** argv) {
   using namespace rbcvr::cli;
+  rbcvr::register_hls_backend();  // --backend hls
   CLI::App app{"rbcvr: Knittel's RBC volume rendering accelerator, modelled from float reference to RTL"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rbcvr 0.1");
