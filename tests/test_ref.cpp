@@ -4,10 +4,14 @@
 
 #include <cmath>
 
+#include "camera.hpp"
 #include "encoder.hpp"
 #include "golden_vu.hpp"
 #include "metrics.hpp"
+#include "preprocess.hpp"
 #include "ref_renderer.hpp"
+#include "support.hpp"
+#include "vu_backend.hpp"
 #include "weight_table.hpp"
 
 using namespace rbcvr;
@@ -228,4 +232,35 @@ TEST(Ref, OptionsPutGoldensQuantisationBack) {
   }
   EXPECT_NEAR(r.acc[0], expected, 1e-6);
   EXPECT_GT(std::abs(r.acc[0] - ref_ray(s, f, ray).acc[0]), 1.0);  // the options do change the answer
+}
+
+TEST(Ref, GoldenAgainstRefOnCh2StaysAboveFloor) {
+  // The accuracy of the whole accelerator pipeline (BTC compression, per-block
+  // materials, the weight PROM, 4-bit offsets, 8-bit depth cue) on the default
+  // scene: the far view of ch2's thresholded head surface, 256x256 rays.
+  // Measured 34.9 dB and SSIM 0.947 (docs/accuracy.md); the floors sit a few dB
+  // and a few hundredths below, so a regression in any model shows.
+  const std::string ch2 = test::ch2_path();
+  if (ch2.empty()) GTEST_SKIP() << "mricron's ch2.nii.gz is not installed";
+  PreprocessOptions po;
+  po.threads = 2;
+  const ShadedScene scene = preprocess(ch2, po).scene;
+  const RbcImage img = encode_rbc(scene, 3);
+  FrameRays fr = setup_rays(default_camera(img.nx, img.ny, img.nz), img.nx, img.ny, img.nz, RaySettings{});
+  fr.frame.threshold = 40;
+  fr.frame.landing_run = 4;
+  std::vector<RayResult> g;
+  make_golden_backend(2)->run(FrameSetup{&img, weight_table().data(), fr.frame}, fr.rays, g);
+  const auto r = ref_render(scene, fr.frame, fr.rays, 2);
+  Plane pg(fr.frame.width, fr.frame.height), pr(fr.frame.width, fr.frame.height);
+  for (size_t i = 0; i < g.size(); ++i) {
+    pg.v[g[i].id] = g[i].opaque;
+    pr.v[r[i].id] = to_ray_result(r[i]).opaque;
+  }
+  const double p = psnr(pg, pr), s = ssim(pg, pr);
+  RecordProperty("psnr_db", std::to_string(p));
+  RecordProperty("ssim", std::to_string(s));
+  EXPECT_GT(p, 32.0);
+  EXPECT_GT(s, 0.92);
+  EXPECT_LT(p, 60.0);  // not identical: ref really is another renderer
 }
