@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "error.hpp"
+#include "parallel.hpp"
 #include "rbc_format.hpp"
 #include "volume.hpp"
 
@@ -186,8 +187,12 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
   const int64_t ex = to_fixed(cam.eye.x), ey = to_fixed(cam.eye.y), ez = to_fixed(cam.eye.z);
   const int64_t lx = int64_t(nx - 1) << kFracBits, ly = int64_t(ny - 1) << kFracBits,
                 lz = int64_t(nz - 1) << kFracBits;
-  out.rays.reserve(size_t(s.width) * s.height);
-  for (const uint32_t id : block_order(s.width, s.height, s.block)) {
+  // Rays are independent: set up in parallel, then the hits are kept in issue order.
+  const std::vector<uint32_t> ids = block_order(s.width, s.height, s.block);
+  std::vector<RayParams> all(ids.size());
+  std::vector<uint8_t> hit(ids.size(), 0);
+  parallel_for(ids.size(), s.threads, [&](size_t i) {
+    const uint32_t id = ids[i];
     const glm::dvec3 dir = pixel_direction(basis, s.width, s.height, int(id % s.width), int(id / s.width));
     // Raypoint k sits at eye + k * d, in fixed point, so every ray samples
     // spheres of radius k * step around the eye; the clipping is exact integer
@@ -201,10 +206,10 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
                   oz = ez + std::llround(phase * double(dz));
     int64_t k0 = 0, k1 = INT64_MAX / 4;
     if (!clip_axis(ox, dx, lx, k0, k1) || !clip_axis(oy, dy, ly, k0, k1) || !clip_axis(oz, dz, lz, k0, k1))
-      continue;
+      return;
     // A ray longer than the 12-bit counter loses its far end.
     k1 = std::min(k1, k0 + kMaxRaypoints - 1);
-    RayParams r;
+    RayParams& r = all[i];
     r.id = id;
     r.X = uint32_t(ox + k0 * dx);
     r.Y = uint32_t(oy + k0 * dy);
@@ -225,8 +230,11 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     while (f0 + last * df > int64_t(f_max)) --df;
     r.F0 = uint32_t(f0);
     r.dF = int32_t(df);
-    out.rays.push_back(r);
-  }
+    hit[i] = 1;
+  }, 256);
+  out.rays.reserve(ids.size());
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (hit[i]) out.rays.push_back(all[i]);
   return out;
 }
 

@@ -29,6 +29,7 @@ struct RaySettings {
   // 0: raypoint k of every ray at distance k * step from the eye. j > 0: ray
   // (x, y) starts its grid j * dither_phase(x, y) of a step further out.
   double jitter = 0;
+  int threads = 0;  // host threads for the setup (0 = all cores); rays do not depend on it
 };
 
 struct FrameRays {

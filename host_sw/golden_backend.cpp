@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "error.hpp"
+#include "golden_fast.hpp"
 #include "golden_vu.hpp"
 #include "parallel.hpp"
 #include "vu_backend.hpp"
@@ -26,27 +27,43 @@ void check_frame(const FrameSetup& s) {
 
 namespace {
 
+// The golden model on the host's cores. `fast` runs golden_fast.hpp (proved
+// bit-identical to golden_ray by tests/test_render.cpp); the readable
+// golden_ray itself stays available as backend "golden-readable".
 class GoldenBackend : public VuBackend {
  public:
-  explicit GoldenBackend(int threads) : threads_(threads) {}
-  std::string name() const override { return "golden"; }
+  GoldenBackend(int threads, bool fast) : threads_(threads), fast_(fast) {}
+  std::string name() const override { return fast_ ? "golden" : "golden-readable"; }
   void run(const FrameSetup& setup, const std::vector<RayParams>& rays,
            std::vector<RayResult>& results) override {
     check_frame(setup);
     results.resize(rays.size());
-    parallel_for(rays.size(), threads_, [&](size_t i) {
-      results[i] = golden_ray(*setup.image, setup.weights, setup.frame, rays[i]);
-    });
+    if (!fast_) {
+      parallel_for(rays.size(), threads_, [&](size_t i) {
+        results[i] = golden_ray(*setup.image, setup.weights, setup.frame, rays[i]);
+      });
+      return;
+    }
+    // Work is handed out in runs of 64 consecutive rays: with the host's
+    // 8x8 screen blocks, one block, whose rays share cache blocks.
+    constexpr size_t kRun = 64;
+    const FastImage img = make_fast_image(*setup.image);
+    parallel_for((rays.size() + kRun - 1) / kRun, threads_, [&](size_t c) {
+      const size_t b = c * kRun, e = std::min(rays.size(), b + kRun);
+      fast_golden_rays(img, setup.weights, setup.frame, rays.data() + b, results.data() + b, e - b);
+    }, 1);
   }
 
  private:
   int threads_;
+  bool fast_;
 };
 
 using Factory = std::unique_ptr<VuBackend> (*)(int);
 std::map<std::string, Factory>& registry() {
   static std::map<std::string, Factory> r = {
       {"golden", [](int t) { return make_golden_backend(t); }},
+      {"golden-readable", [](int t) -> std::unique_ptr<VuBackend> { return std::make_unique<GoldenBackend>(t, false); }},
   };
   return r;
 }
@@ -54,7 +71,7 @@ std::map<std::string, Factory>& registry() {
 }  // namespace
 
 std::unique_ptr<VuBackend> make_golden_backend(int threads) {
-  return std::make_unique<GoldenBackend>(threads);
+  return std::make_unique<GoldenBackend>(threads, true);
 }
 
 void register_backend(const std::string& name, Factory factory) { registry()[name] = factory; }

@@ -12,6 +12,7 @@
 #include "encoder.hpp"
 #include "error.hpp"
 #include "file_io.hpp"
+#include "golden_vu.hpp"
 #include "render.hpp"
 #include "support.hpp"
 #include "test_vectors.hpp"
@@ -311,4 +312,77 @@ TEST(Render, ModesAndMaterialSpecs) {
   EXPECT_EQ(p[3], kInvalid);
   EXPECT_THROW(parse_materials("opaque,translucent", p), Error);
   EXPECT_THROW(parse_materials("opaque,glass,invalid,invalid", p), Error);
+}
+
+// The fast path (golden_fast.hpp, backend "golden") against the readable
+// golden_ray (backend "golden-readable"): every field, counters included.
+TEST(Render, FastPathBitIdenticalOnRenderedFrames) {
+  const RbcImage img = encode_rbc(multi_material(61, 50, 43, 21), 3);
+  auto fast = make_backend("golden", 2), readable = make_backend("golden-readable", 2);
+  const FrameControls cases[] = {
+      mode_defaults(RenderMode::kSurface), mode_defaults(RenderMode::kMip), mode_defaults(RenderMode::kTranslucent),
+      controls(30, 4, {kOpaque, kTranslucent, kInvalid, kTranslucent}),
+      controls(200, 0, {kTranslucent, kOpaque, kReserved, kOpaque})};
+  int view = 0;
+  for (const FrameControls& c : cases) {
+    const RenderRequest req = request(orbit(61, 50, 43, 30 + 70 * view, 40 - 20 * view, 70 + 15 * view), 48, c);
+    const RenderOutput a = render(img, req, *fast), b = render(img, req, *readable);
+    ASSERT_EQ(a.results.size(), b.results.size());
+    ASSERT_FALSE(a.results.empty());
+    size_t bad = 0;
+    for (size_t i = 0; i < a.results.size(); ++i) bad += !(a.results[i] == b.results[i]);
+    EXPECT_EQ(bad, 0u) << "case " << view;
+    ++view;
+  }
+}
+
+TEST(Render, FastPathBitIdenticalOnRandomRays) {
+  // A small image of random elements, including ones the encoder never makes
+  // (dC > Cu, any tag), and rays with any start, increment, octant, skip
+  // table and count: wrapping positions and F, landing at any point.
+  std::mt19937 rng(2024);
+  RbcImage img;
+  img.nx = 30;
+  img.ny = 17;
+  img.nz = 9;
+  img.map = AddressMap::for_dims(30, 17, 9);
+  img.slots.resize(img.map.slots());
+  for (auto& e : img.slots) e = (rng() % 3 == 0) ? (rng() & ~0xFFu) : uint32_t(rng());
+  std::vector<RayParams> rays(4000);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    RayParams& r = rays[i];
+    r.id = uint32_t(i);
+    r.X = rng() & 0xFFFFFF;
+    r.Y = rng() & 0xFFFFFF;
+    r.Z = rng() & 0xFFFFFF;
+    auto inc = [&] { return int32_t(rng() % (1u << 24)) - (1 << 23); };
+    r.dX = i % 2 ? inc() : inc() / 256;
+    r.dY = i % 3 ? inc() : inc() / 256;
+    r.dZ = inc() / 64;
+    r.F0 = rng() & 0x1FFFF;
+    r.dF = inc() / 16;
+    r.N = uint16_t(1 + rng() % (i % 10 ? 200 : 4095));
+    r.octant = uint8_t(rng() & 7);
+    for (auto& m : r.m) m = uint16_t(1 + rng() % (i % 5 ? 8 : 4095));
+  }
+  for (int frame = 0; frame < 6; ++frame) {
+    FrameParams f;
+    f.map = img.map;
+    f.threshold = uint8_t(rng());
+    if (frame < 2) f.threshold = uint8_t(frame * 10);
+    f.landing_run = uint16_t(frame == 0 ? 4095 : rng() % 4096);
+    for (auto& p : f.materials) p = uint8_t(rng() & 3);
+    if (frame == 0) std::fill(std::begin(f.materials), std::end(f.materials), uint8_t(kOpaque));
+    const auto a = run_rays(img, f, rays, *make_backend("golden", 2));
+    ASSERT_EQ(a.size(), rays.size());
+    size_t bad = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const RayResult want = golden_ray(img, weight_table().data(), f, rays[i]);
+      if (!(a[i] == want) && ++bad <= 3)
+        ADD_FAILURE() << "frame " << frame << " ray " << i << ": O " << int(a[i].opaque) << " vs "
+                      << int(want.opaque) << ", visited " << a[i].count.visited << " vs " << want.count.visited
+                      << ", full " << a[i].count.full << " vs " << want.count.full;
+    }
+    EXPECT_EQ(bad, 0u) << "frame " << frame;
+  }
 }
