@@ -54,14 +54,13 @@ uint32_t accumulator_scale(const std::vector<uint32_t>& acc, double percentile) 
 
 Image8 blend(const MaterialFrames& f, const ComposeOptions& o) {
   if (f.width < 1 || f.height < 1) throw Error("compose: empty frames");
-  double gain[kMaterials];
-  for (int t = 0; t < kMaterials; ++t)
-    gain[t] = o.weights.acc[t] > 0 ? o.weights.acc[t] * 255.0 / accumulator_scale(f.acc[t], o.acc_percentile) : 0;
+  double scale[kMaterials];
+  for (int t = 0; t < kMaterials; ++t) scale[t] = o.weights.acc[t] > 0 ? accumulator_scale(f.acc[t], o.acc_percentile) : 1;
   Image8 img(f.width, f.height);
   for (size_t i = 0; i < f.pixels(); ++i) {
     double v = o.weights.opaque * f.opaque[i];
     for (int t = 0; t < kMaterials; ++t)
-      v += gain[t] * f.acc[t][i];
+      if (o.weights.acc[t] > 0) v += o.weights.acc[t] * (255.0 * f.acc[t][i] / scale[t]);
     img.data[i] = uint8_t(std::clamp(std::floor(v + 0.5), 0.0, 255.0));
   }
   return img;

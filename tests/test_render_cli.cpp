@@ -1,0 +1,149 @@
+// rbcvr render and rbcvr compose as a user runs them: outputs, statistics,
+// exported vectors that re-run to the same results, compose re-blending to
+// the same image, and bad input refused with a clear message and no output.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "file_io.hpp"
+#include "image_io.hpp"
+#include "rbc_format.hpp"
+#include "render.hpp"
+#include "support.hpp"
+#include "test_vectors.hpp"
+
+using namespace rbcvr;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kCli = RBCVR_CLI;
+std::string scene_rbc() { return test::data_path("vectors/scene.rbc"); }
+
+int cli(const std::string& args, std::string* log = nullptr) { return test::run_command(kCli + " " + args, log); }
+
+// Re-runs exported rays over the exported .rbc and compares with results.bin.
+void expect_vectors_rerun(const std::string& dir) {
+  const TestVectors tv = read_vectors(dir);
+  ASSERT_FALSE(tv.rays.empty());
+  const RbcImage img = read_rbc(resolve_rbc_path(dir, tv));
+  auto backend = make_golden_backend(2);
+  EXPECT_EQ(pack_results(run_rays(img, tv.frame, tv.rays, *backend)), read_file(dir + "/results.bin"));
+}
+}  // namespace
+
+TEST(RenderCli, WritesImageStatsFramesAndVectors) {
+  const std::string d = test::temp_dir("cli_render");
+  std::string log;
+  ASSERT_EQ(cli("render " + scene_rbc() + " --mode mip --size 64 -o " + d + "/a.png --stats " + d + "/s.json --save-frames " +
+                    d + "/f.rbcf --export-vectors " + d + "/vec",
+                &log),
+            0)
+      << log;
+  const Image8 png = read_png(d + "/a.png");
+  EXPECT_EQ(png.width, 128);  // 64 rays, upscaled 2x
+  EXPECT_EQ(png.height, 128);
+  const auto s = nlohmann::json::parse(read_file(d + "/s.json"));
+  for (const char* k : {"visited", "empty", "discarded", "below_threshold", "full"})
+    EXPECT_TRUE(s["raypoints"].contains(k)) << k;
+  EXPECT_GT(s["rays"].get<int>(), 0);
+  EXPECT_GT(s["raypoints"]["visited"].get<long>(), 0);
+  EXPECT_TRUE(s.contains("seconds_render"));
+  EXPECT_TRUE(s.contains("raypoints_per_second"));
+  expect_vectors_rerun(d + "/vec");
+  // The exported frame carries what was asked for.
+  const TestVectors tv = read_vectors(d + "/vec");
+  EXPECT_EQ(tv.frame.landing_run, 4095);
+  EXPECT_EQ(tv.frame.width, 64);
+  EXPECT_EQ(size_t(s["rays"].get<int>()), tv.rays.size());
+}
+
+TEST(RenderCli, HelpListsTheOptions) {
+  std::string log;
+  EXPECT_NE(test::run_command(kCli + " render --help", &log), 1) << log;
+  EXPECT_NE(log.find("--materials"), std::string::npos);
+}
+
+TEST(RenderCli, ComposeReblendsToTheSameImage) {
+  const std::string d = test::temp_dir("cli_compose");
+  std::string log;
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 48 --materials opaque,translucent,translucent,invalid --weights 1,0,0.5,1,0 -o " +
+                    d + "/r.png --save-frames " + d + "/f.rbcf",
+                &log),
+            0)
+      << log;
+  ASSERT_EQ(cli("compose " + d + "/f.rbcf --weights 1,0,0.5,1,0 -o " + d + "/c.png", &log), 0) << log;
+  EXPECT_EQ(read_file(d + "/r.png"), read_file(d + "/c.png"));
+  ASSERT_EQ(cli("compose " + d + "/f.rbcf --weights 0,0,1,0,0 -o " + d + "/c2.png", &log), 0) << log;
+  EXPECT_NE(read_file(d + "/r.png"), read_file(d + "/c2.png"));
+}
+
+TEST(RenderCli, ThreadCountDoesNotChangeTheImage) {
+  const std::string d = test::temp_dir("cli_threads");
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 40 --threads 1 -o " + d + "/1.png"), 0);
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 40 --threads 2 -o " + d + "/2.png"), 0);
+  EXPECT_EQ(read_file(d + "/1.png"), read_file(d + "/2.png"));
+}
+
+TEST(RenderCli, SyntheticSourceExportsItsRbcBesideTheVectors) {
+  const std::string d = test::temp_dir("cli_synth");
+  std::string log;
+  ASSERT_EQ(cli("render synthetic:spheres:32 --size 32 -o " + d + "/s.png --export-vectors " + d + "/vec", &log), 0)
+      << log;
+  EXPECT_TRUE(fs::exists(d + "/vec/scene.rbc"));
+  EXPECT_EQ(read_vectors(d + "/vec").rbc_path, "scene.rbc");
+  expect_vectors_rerun(d + "/vec");
+}
+
+TEST(RenderCli, BadInputIsRefusedWithoutOutput) {
+  const std::string d = test::temp_dir("cli_bad");
+  const std::string out = d + "/out.png";
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      {"render " + d + "/missing.rbc -o " + out, "missing.rbc"},
+      {"render " + scene_rbc() + " --eye nan,1,2 -o " + out, "eye"},
+      {"render " + scene_rbc() + " --eye 1,2 -o " + out, "--eye"},
+      {"render " + scene_rbc() + " --eye 5,5,5 --target 5,5,5 -o " + out, "equals target"},
+      {"render " + scene_rbc() + " --fov 0 -o " + out, "fov 0"},
+      {"render " + scene_rbc() + " --up 0,0,0 -o " + out, "up"},
+      {"render " + scene_rbc() + " --materials opaque,glass,invalid,invalid -o " + out, "glass"},
+      {"render " + scene_rbc() + " --mode xray -o " + out, "xray"},
+      {"render " + scene_rbc() + " --weights 1,2 -o " + out, "weights"},
+      {"render " + scene_rbc() + " --backend nosuch -o " + out, "nosuch"},
+      {"render " + scene_rbc() + " --step 0 -o " + out, "step"},
+      {"render " + scene_rbc() + " -o " + d + "/no/such/dir/out.png", "out.png"},
+      {"compose " + d + "/missing.rbcf -o " + out, "missing.rbcf"},
+      {"compose " + scene_rbc() + " -o " + out, "not an rbcvr result file"},
+  };
+  for (const auto& c : cases) {
+    std::string log;
+    EXPECT_NE(cli(c.args, &log), 0) << c.args;
+    EXPECT_NE(log.find(c.message), std::string::npos) << c.args << "\n" << log;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+  // Nothing left behind: no temporaries either.
+  for (const auto& entry : fs::recursive_directory_iterator(d)) ADD_FAILURE() << "left behind: " << entry.path();
+}
+
+TEST(RenderCli, Ch2DefaultViewShowsTheHead) {
+  if (test::ch2_path().empty()) GTEST_SKIP() << "mricron ch2 not installed";
+  const std::string d = test::temp_dir("cli_ch2");
+  std::string log;
+  ASSERT_EQ(cli("render " + test::ch2_path() + " --size 128 -o " + d + "/ch2.png --stats " + d + "/s.json", &log), 0)
+      << log;
+  const Image8 img = read_png(d + "/ch2.png");
+  ASSERT_EQ(img.width, 256);
+  // Background in the corners, a bright head in the middle; the skull's top
+  // (upper half) is wider than the face's chin region at the bottom edge.
+  EXPECT_EQ(img.at(2, 2), 0);
+  EXPECT_EQ(img.at(253, 2), 0);
+  EXPECT_GT(img.at(128, 100), 60);
+  auto row_width = [&](int y) {
+    int n = 0;
+    for (int x = 0; x < img.width; ++x) n += img.at(x, y) > 20;
+    return n;
+  };
+  EXPECT_GT(row_width(60), 60) << "the top of the head";
+  EXPECT_EQ(row_width(10), 0) << "margin above the head";
+}
