@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 
 #include "error.hpp"
 #include "parallel.hpp"
@@ -29,12 +30,12 @@ Classification classify(const Volume8& windowed, const std::vector<uint16_t>* la
   // Per voxel, the work is two table look-ups: which materials accept this
   // intensity and this label (bit masks), then the first accepting material.
   std::array<uint8_t, 256> intensity_mask{};
-  std::array<std::array<float, 256>, kMaterials> opacity{};
+  std::array<std::array<uint8_t, 256>, kMaterials> opacity{};
   for (size_t t = 0; t < materials.size(); ++t)
     for (int v = 0; v < 256; ++v) {
       const MaterialDef& m = materials[t];
       if (!m.has_range || (v >= m.range_lo && v <= m.range_hi)) intensity_mask[size_t(v)] |= uint8_t(1u << t);
-      opacity[t][size_t(v)] = m.has_range ? float(m.opacity_of(v)) : float(m.opacity);
+      opacity[t][size_t(v)] = uint8_t(std::lround(255.0 * (m.has_range ? m.opacity_of(v) : m.opacity)));
     }
   std::vector<uint8_t> label_mask;
   if (any_labels) {
@@ -46,7 +47,7 @@ Classification classify(const Volume8& windowed, const std::vector<uint16_t>* la
 
   Classification c;
   c.tags = Volume8(windowed.nx, windowed.ny, windowed.nz);
-  c.alpha.assign(windowed.voxels(), 0.0f);
+  c.alpha.assign(windowed.voxels(), 0);
   const size_t n = windowed.voxels();
   constexpr size_t kChunk = 1 << 16;
   const size_t chunks = (n + kChunk - 1) / kChunk;
@@ -61,8 +62,8 @@ Classification classify(const Volume8& windowed, const std::vector<uint16_t>* la
       if (any_labels) mask &= label_mask[(*labels)[i]];
       if (!mask) { ++cnt[kMaterials]; continue; }
       const int t = std::countr_zero(mask);
-      const float a = opacity[size_t(t)][v];
-      if (a <= 0) { ++cnt[kMaterials]; continue; }  // below the ramp: removed
+      const uint8_t a = opacity[size_t(t)][v];
+      if (a == 0) { ++cnt[kMaterials]; continue; }  // below the ramp: removed
       c.tags.data[i] = uint8_t(t);
       c.alpha[i] = a;
       ++cnt[size_t(t)];

@@ -1,6 +1,7 @@
 // Classification (paper section 2): every voxel gets the first material of the
 // spec whose selection (intensity range and/or label values) it matches, and
-// that material's opacity; voxels matching none are removed (opacity 0).
+// that material's opacity (8 bits: 255 = 1); voxels matching none, or whose
+// opacity rounds to 0, are removed.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -12,7 +13,7 @@ namespace rbcvr {
 
 struct Classification {
   Volume8 tags;              // material tag 0..3 (0 also for removed voxels)
-  std::vector<float> alpha;  // opacity of the voxel's material, 0 = removed
+  std::vector<uint8_t> alpha;  // opacity of the voxel's material * 255, rounded; 0 = removed
   size_t counts[4] = {0, 0, 0, 0};  // voxels per material
   size_t removed = 0;
 };

@@ -57,39 +57,38 @@ double diffuse_term(const glm::dvec3& n, const std::vector<glm::dvec3>& lights) 
 
 namespace {
 
-// [1 2 1]/4 along one axis, zero outside the volume. `stride` steps along the
-// axis, `len` is its length; lines are processed in blocks of `run` contiguous
-// floats so that the y and z passes stream whole rows.
-void smooth_axis(const std::vector<float>& in, std::vector<float>& out, int nx, int ny, int nz, int axis,
+// [1 2 1] along one axis (weights not divided: exact integers), zero outside
+// the volume. Three passes give at most 64 * 255 = 16320, so uint16 holds it.
+// The y and z passes stream whole rows / planes.
+void smooth_axis(const std::vector<uint16_t>& in, std::vector<uint16_t>& out, int nx, int ny, int nz, int axis,
                  int threads) {
-  const size_t sx = 1, sy = size_t(nx), sz = size_t(nx) * ny;
+  const size_t sy = size_t(nx), sz = size_t(nx) * ny;
   if (axis == 0) {
     parallel_for(size_t(ny) * nz, threads, [&](size_t row) {
-      const float* a = &in[row * sx * nx];
-      float* b = &out[row * size_t(nx)];
-      for (int x = 0; x < nx; ++x) {
-        const float l = x > 0 ? a[x - 1] : 0.0f, r = x + 1 < nx ? a[x + 1] : 0.0f;
-        b[x] = 0.25f * (l + r) + 0.5f * a[x];
-      }
+      const uint16_t* a = &in[row * size_t(nx)];
+      uint16_t* b = &out[row * size_t(nx)];
+      b[0] = uint16_t(2 * a[0] + (nx > 1 ? a[1] : 0));
+      for (int x = 1; x + 1 < nx; ++x) b[x] = uint16_t(a[x - 1] + 2 * a[x] + a[x + 1]);
+      if (nx > 1) b[nx - 1] = uint16_t(a[nx - 2] + 2 * a[nx - 1]);
     }, 64);
     return;
   }
   const size_t stride = axis == 1 ? sy : sz;
   const int len = axis == 1 ? ny : nz;
-  const size_t run = axis == 1 ? size_t(nx) : size_t(nx) * ny;  // contiguous floats per (line position)
+  const size_t run = axis == 1 ? size_t(nx) : size_t(nx) * ny;  // contiguous values per line position
   const size_t outer = axis == 1 ? size_t(nz) : 1;
   parallel_for(outer * size_t(len), threads, [&](size_t job) {
     const size_t o = job / size_t(len);
     const int p = int(job % size_t(len));
     const size_t base = o * (axis == 1 ? sz : 0) + size_t(p) * stride;
-    const float* c = &in[base];
-    const float* l = p > 0 ? c - stride : nullptr;
-    const float* r = p + 1 < len ? c + stride : nullptr;
-    float* b = &out[base];
-    for (size_t i = 0; i < run; ++i) {
-      const float lv = l ? l[i] : 0.0f, rv = r ? r[i] : 0.0f;
-      b[i] = 0.25f * (lv + rv) + 0.5f * c[i];
-    }
+    const uint16_t* c = &in[base];
+    uint16_t* b = &out[base];
+    const uint16_t* l = p > 0 ? c - stride : nullptr;
+    const uint16_t* r = p + 1 < len ? c + stride : nullptr;
+    if (l && r)
+      for (size_t i = 0; i < run; ++i) b[i] = uint16_t(l[i] + 2 * c[i] + r[i]);
+    else
+      for (size_t i = 0; i < run; ++i) b[i] = uint16_t((l ? l[i] : 0) + 2 * c[i] + (r ? r[i] : 0));
   }, 1);
 }
 
@@ -103,39 +102,47 @@ ShadedScene shade(const Classification& c, const std::vector<MaterialDef>& mater
   ShadedScene out;
   out.intensity = Volume8(nx, ny, nz);
   out.material = c.tags;
-  std::vector<float> field(n), tmp(n);
+  std::vector<uint16_t> field(n), tmp(n);
   const size_t sy = size_t(nx), sz = size_t(nx) * ny;
+  // Smoothed values are opacity * 255 * 64; central differences halve the step.
+  const double to_alpha = 1.0 / (2.0 * 64.0 * 255.0);
+  const double ka = o.ambient;
   for (size_t t = 0; t < materials.size(); ++t) {
     if (c.counts[t] == 0) continue;
     // The material's own opacity field: other materials and removed voxels are 0,
     // so each material gets its own surfaces (paper: "shaded separately").
-    parallel_for(n, o.threads, [&](size_t i) {
-      field[i] = c.tags.data[i] == t ? c.alpha[i] : 0.0f;
-    }, 1 << 16);
+    constexpr size_t kChunk = 1 << 16;
+    parallel_for((n + kChunk - 1) / kChunk, o.threads, [&](size_t ch) {
+      const size_t end = std::min(n, (ch + 1) * kChunk);
+      for (size_t i = ch * kChunk; i < end; ++i) field[i] = c.tags.data[i] == t ? c.alpha[i] : 0;
+    }, 1);
     smooth_axis(field, tmp, nx, ny, nz, 0, o.threads);
     smooth_axis(tmp, field, nx, ny, nz, 1, o.threads);
     smooth_axis(field, tmp, nx, ny, nz, 2, o.threads);
-    const std::vector<float>& s = tmp;
+    const std::vector<uint16_t>& s = tmp;
     const bool surface = materials[t].mode == MaterialMode::surface;
-    const double ka = o.ambient;
     parallel_for(size_t(ny) * nz, o.threads, [&](size_t row) {
       const int y = int(row % size_t(ny)), z = int(row / size_t(ny));
       const size_t base = row * size_t(nx);
       for (int x = 0; x < nx; ++x) {
         const size_t i = base + size_t(x);
-        const float a = c.alpha[i];
-        if (a <= 0 || c.tags.data[i] != t) continue;
+        if (c.alpha[i] == 0 || c.tags.data[i] != t) continue;
+        const double a = c.alpha[i] / 255.0;
         // Central differences of the smoothed field; outside the volume reads 0.
-        const double gx = 0.5 * ((x + 1 < nx ? s[i + 1] : 0.0f) - (x > 0 ? s[i - 1] : 0.0f));
-        const double gy = 0.5 * ((y + 1 < ny ? s[i + sy] : 0.0f) - (y > 0 ? s[i - sy] : 0.0f));
-        const double gz = 0.5 * ((z + 1 < nz ? s[i + sz] : 0.0f) - (z > 0 ? s[i - sz] : 0.0f));
-        const double g = std::sqrt(gx * gx + gy * gy + gz * gz);
-        const double strength = std::min(1.0, g / kSurfaceGradient);
-        // The opacity rises into the material, so the outward normal is -grad.
-        const double diffuse = g > 1e-9 ? diffuse_scaled(glm::dvec3(-gx, -gy, -gz) / g, lights, scale) : 0.0;
+        const int ix = (x + 1 < nx ? s[i + 1] : 0) - (x > 0 ? s[i - 1] : 0);
+        const int iy = (y + 1 < ny ? s[i + sy] : 0) - (y > 0 ? s[i - sy] : 0);
+        const int iz = (z + 1 < nz ? s[i + sz] : 0) - (z > 0 ? s[i - sz] : 0);
         double value;
-        if (surface) value = a * strength * (ka + (1 - ka) * diffuse);
-        else value = a * (ka + (1 - ka) * (strength * diffuse + (1 - strength) * kFlatDiffuse));
+        if (ix == 0 && iy == 0 && iz == 0) {  // homogeneous: no surface, no normal
+          value = surface ? 0.0 : a * (ka + (1 - ka) * kFlatDiffuse);
+        } else {
+          const double len = std::sqrt(double(ix * ix + iy * iy + iz * iz));
+          const double strength = std::min(1.0, len * to_alpha / kSurfaceGradient);
+          // The opacity rises into the material, so the outward normal is -grad.
+          const double diffuse = diffuse_scaled(glm::dvec3(-ix, -iy, -iz) / len, lights, scale);
+          if (surface) value = a * strength * (ka + (1 - ka) * diffuse);
+          else value = a * (ka + (1 - ka) * (strength * diffuse + (1 - strength) * kFlatDiffuse));
+        }
         out.intensity.data[i] = uint8_t(std::clamp(std::lround(255.0 * value), 0L, 255L));
       }
     }, 4);
