@@ -66,13 +66,14 @@ Window percentile_window(const std::vector<float>& values, double lo_pct, double
 
 Volume8 apply_window(const RawVolume& raw, const Window& w, int threads) {
   Volume8 out(raw.nx, raw.ny, raw.nz);
-  const double scale = 255.0 / (w.hi - w.lo);
+  const double range = w.hi - w.lo;
   const size_t n = raw.data.size();
   constexpr size_t kChunk = 1 << 16;
   parallel_for((n + kChunk - 1) / kChunk, threads, [&](size_t c) {
     const size_t end = std::min(n, (c + 1) * kChunk);
     for (size_t i = c * kChunk; i < end; ++i) {
-      const double v = std::round((double(raw.data[i]) - w.lo) * scale);
+      // Multiply before dividing, so that exact halves (127.5) round up as documented.
+      const double v = std::round((double(raw.data[i]) - w.lo) * 255.0 / range);
       out.data[i] = uint8_t(std::clamp(v, 0.0, 255.0));
     }
   }, 1);
