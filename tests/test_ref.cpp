@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "camera.hpp"
 #include "encoder.hpp"
+#include "error.hpp"
 #include "golden_vu.hpp"
 #include "metrics.hpp"
 #include "preprocess.hpp"
+#include "ref_compare.hpp"
 #include "ref_renderer.hpp"
+#include "render.hpp"
 #include "support.hpp"
 #include "vu_backend.hpp"
 #include "weight_table.hpp"
@@ -263,4 +267,72 @@ TEST(Ref, GoldenAgainstRefOnCh2StaysAboveFloor) {
   EXPECT_GT(p, 32.0);
   EXPECT_GT(s, 0.92);
   EXPECT_LT(p, 60.0);  // not identical: ref really is another renderer
+}
+
+TEST(RefCompare, ComparesFramesOfARendering) {
+  // A rendering of the ball of GoldenAgreesWithRefOnABall through render(), then
+  // compare_with_ref: the composed surface image is the opaque frame, the
+  // metrics are those of the frames themselves, the diff is |golden - ref| x 4.
+  const int n = 40;
+  ShadedScene s = empty_scene(n);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const double r = std::sqrt((x - 20.0) * (x - 20.0) + (y - 19.5) * (y - 19.5) + (z - 20.2) * (z - 20.2));
+        if (r < 15) s.intensity(x, y, z) = uint8_t(std::lround(230 - 9 * r));
+        if (r < 6) s.material(x, y, z) = 2;
+      }
+  const RbcImage img = encode_rbc(s, 3);
+  RenderRequest req;
+  req.camera = default_camera(n, n, n);
+  req.rays.width = req.rays.height = 48;
+  req.controls = mode_defaults(RenderMode::kSurface);
+  auto backend = make_golden_backend(2);
+  const RenderOutput out = render(img, req, *backend);
+  const ComposeOptions co;
+  const RefComparison c = compare_with_ref(s, out, co, 2);
+  ASSERT_GE(c.metrics.size(), 2u);
+  EXPECT_EQ(c.metrics[0].frame, "composed");
+  EXPECT_DOUBLE_EQ(c.metric("composed").psnr, c.metric("opaque").psnr);
+  EXPECT_GT(c.metric("opaque").psnr, 28.0);
+  EXPECT_LT(c.metric("opaque").psnr, 60.0);
+  EXPECT_GT(c.metric("opaque").ssim, 0.8);
+  EXPECT_THROW(c.metric("acc1"), Error);  // no translucent content in a surface rendering
+  Plane pg(48, 48), pr(48, 48);
+  for (size_t i = 0; i < pg.v.size(); ++i) {
+    pg.v[i] = out.frames.opaque[i];
+    pr.v[i] = c.ref_frames.opaque[i];
+    ASSERT_EQ(c.diff.data[i], std::min(255, 4 * std::abs(int(c.golden_image.data[i]) - int(c.ref_image.data[i]))));
+  }
+  EXPECT_DOUBLE_EQ(psnr(pg, pr), c.metric("opaque").psnr);
+  EXPECT_EQ(c.ref_totals.visited, c.ref_totals.empty + c.ref_totals.discarded + c.ref_totals.below + c.ref_totals.full);
+  EXPECT_EQ(diff_png_path("out/a.png"), "out/a.diff.png");
+  EXPECT_EQ(diff_png_path("a"), "a.diff.png");
+
+  // Translucent: the accumulator frames are compared on ref's scale.
+  req.controls = mode_defaults(RenderMode::kTranslucent);
+  const RefComparison t = compare_with_ref(s, render(img, req, *backend), co, 2);
+  EXPECT_GT(t.metric("acc0").psnr, 30.0);
+  EXPECT_GT(t.metric("acc2").psnr, 20.0);
+  EXPECT_THROW(t.metric("opaque"), Error);
+}
+
+TEST(RefCompare, RenderCommandPrintsMetricsAndWritesDiff) {
+  const std::string dir = test::temp_dir("compare_ref");
+  std::string log;
+  ASSERT_EQ(test::run_command(std::string(RBCVR_CLI) + " render synthetic:spheres:48 --size 64 --threads 2 " +
+                                  "--compare-ref -o " + dir + "/s.png",
+                              &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("ref composed  PSNR"), std::string::npos) << log;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/s.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/s.diff.png"));
+  // An .rbc has no uncompressed scene: refused before any work.
+  EXPECT_EQ(test::run_command(std::string(RBCVR_CLI) + " render " + test::data_path("vectors/scene.rbc") +
+                                  " --compare-ref -o " + dir + "/r.png",
+                              &log),
+            1);
+  EXPECT_NE(log.find("--compare-ref"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.png"));
 }

@@ -12,6 +12,7 @@
 #include "compose.hpp"
 #include "error.hpp"
 #include "file_io.hpp"
+#include "ref_compare.hpp"
 #include "render.hpp"
 #include "scene_source.hpp"
 #include "test_vectors.hpp"
@@ -24,7 +25,7 @@ struct RenderArgs {
   std::string eye, target, up, materials, weights = "1,1,1,1,1", cue;
   std::string mode = "surface", backend = "golden", labels, classes;
   double fov = NAN, step = 0.95, jitter = 1;
-  bool resample = false;
+  bool resample = false, compare_ref = false;
   int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax;
 };
 
@@ -98,19 +99,31 @@ int run_render(const RenderArgs& a) {
   ComposeOptions co;
   co.weights = parse_weights(a.weights);  // bad flags fail before the long work
   co.upscale = a.upscale;
+  if (a.compare_ref && is_rbc_path(a.source))
+    throw Error("--compare-ref: " + a.source + " is an .rbc; the float reference needs the uncompressed scene "
+                "(give the NIfTI volume or synthetic:NAME)");
   const LoadedScene scene = load_scene(a.source, so);
   const RenderRequest req = make_request(a, scene.image);
   auto backend = make_backend(a.backend, a.threads);
   RenderOutput out = render(scene.image, req, *backend);
   const Image8 screen = compose(out.frames, co);
+  RefComparison cmp;
+  if (a.compare_ref) {
+    if (!scene.preprocessed) throw Error("--compare-ref: no uncompressed scene for " + a.source);
+    cmp = compare_with_ref(scene.preprocessed->scene, out, co, a.threads);
+  }
   // Every output is complete in memory before the first is written.
   write_png(a.out_png, screen);
+  if (a.compare_ref) write_png(diff_png_path(a.out_png), upscale_bilinear(cmp.diff, co.upscale));
   if (!a.save_frames.empty()) write_frames(a.save_frames, out.frames);
   if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name()));
   if (!a.export_dir.empty()) export_vectors(a.export_dir, scene, out);
   std::printf("rendered %zu rays, %u raypoints in %.1f ms (%.0f Mraypoints/s) -> %s\n", out.rays.rays.size(),
               out.totals.visited, out.seconds_vu * 1e3,
               out.seconds_vu > 0 ? out.totals.visited / out.seconds_vu / 1e6 : 0.0, a.out_png.c_str());
+  if (a.compare_ref)
+    std::printf("%sdifference x%d -> %s\n", format_ref_comparison(cmp).c_str(), kDiffGain,
+                diff_png_path(a.out_png).c_str());
   return 0;
 }
 
@@ -147,6 +160,8 @@ const Registration reg(
       sub.add_option("--labels", a->labels, "label volume for classification (NIfTI sources)");
       sub.add_option("--classes", a->classes, "classification spec for NIfTI sources (docs/preprocessing.md)");
       sub.add_flag("--resample", a->resample, "downsample axes over 256 (NIfTI sources)");
+      sub.add_flag("--compare-ref", a->compare_ref,
+                   "also render the float reference; print PSNR/SSIM, write NAME.diff.png (docs/accuracy.md)");
       return [a] { return run_render(*a); };
     });
 
