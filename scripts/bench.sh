@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs every benchmark (tests/bench/bench_*.cpp) and writes one Google Benchmark
+# JSON file per program to out/bench/, with medians over repetitions. The
+# machine is shared and noisy: compare numbers only within one run.
+#   bash scripts/bench.sh            # all benchmarks
+#   bash scripts/bench.sh render     # only bench_render
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh >/dev/null
+mkdir -p out/bench
+filter="${1:-}"
+for exe in build/tests/bench_*; do
+  [ -x "$exe" ] || continue
+  name=$(basename "$exe")
+  if [ -n "$filter" ] && [ "$name" != "bench_$filter" ]; then continue; fi
+  echo "== $name"
+  "$exe" --benchmark_repetitions=7 --benchmark_report_aggregates_only=true \
+         --benchmark_out="out/bench/$name.json" --benchmark_out_format=json
+done
+echo "bench: JSON in out/bench/"
