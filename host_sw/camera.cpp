@@ -46,7 +46,11 @@ bool clip_axis(int64_t e, int64_t d, int64_t limit, int64_t& k0, int64_t& k1) {
   return k0 <= k1;
 }
 
-int64_t to_fixed(double v) { return std::llround(v * double(kOne)); }
+// Round half away from zero, like llround, but inline (llround is a libm
+// call, and the host does seven of them per ray).
+int64_t round_to_int(double v) { return v >= 0 ? int64_t(v + 0.5) : -int64_t(-v + 0.5); }
+
+int64_t to_fixed(double v) { return round_to_int(v * double(kOne)); }
 
 }  // namespace
 
@@ -202,8 +206,8 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     // jittering (an ordered-dither phase that breaks the rings of equal
     // sample phase on surfaces into a fine pattern).
     const double phase = s.jitter * dither_phase(int(id % s.width), int(id / s.width));
-    const int64_t ox = ex + std::llround(phase * double(dx)), oy = ey + std::llround(phase * double(dy)),
-                  oz = ez + std::llround(phase * double(dz));
+    const int64_t ox = ex + round_to_int(phase * double(dx)), oy = ey + round_to_int(phase * double(dy)),
+                  oz = ez + round_to_int(phase * double(dz));
     int64_t k0 = 0, k1 = INT64_MAX / 4;
     if (!clip_axis(ox, dx, lx, k0, k1) || !clip_axis(oy, dy, ly, k0, k1) || !clip_axis(oz, dz, lz, k0, k1))
       return;
@@ -223,9 +227,9 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     // Depth cue: linear along the ray, so one increment; rounding is corrected
     // so that the last raypoint's F stays in 0..65535.
     const double len = glm::length(glm::dvec3(dx, dy, dz)) / kOne;  // actual step
-    const int64_t f0 = std::llround(cue((double(k0) + phase) * len));
+    const int64_t f0 = round_to_int(cue((double(k0) + phase) * len));
     const int64_t last = r.N - 1;
-    int64_t df = last ? std::llround((cue((double(k1) + phase) * len) - double(f0)) / double(last)) : 0;
+    int64_t df = last ? round_to_int((cue((double(k1) + phase) * len) - double(f0)) / double(last)) : 0;
     while (f0 + last * df < 0) ++df;
     while (f0 + last * df > int64_t(f_max)) --df;
     r.F0 = uint32_t(f0);
