@@ -13,6 +13,7 @@
 #include "error.hpp"
 #include "file_io.hpp"
 #include "golden_vu.hpp"
+#include "preprocess.hpp"
 #include "render.hpp"
 #include "support.hpp"
 #include "test_vectors.hpp"
@@ -385,4 +386,29 @@ TEST(Render, FastPathBitIdenticalOnRandomRays) {
     }
     EXPECT_EQ(bad, 0u) << "frame " << frame;
   }
+}
+
+// The real head: distance codes invisible on ch2, alone and classified with
+// the AAL labels (two materials), surface and MIP, default camera; and every
+// raypoint of the frame inside the volume.
+TEST(Render, SkipsInvisibleOnCh2AndCh2WithLabels) {
+  if (test::ch2_path().empty()) GTEST_SKIP() << "mricron ch2 not installed";
+  PreprocessOptions plain;
+  const RbcImage head = encode_rbc(preprocess(test::ch2_path(), plain).scene, 3);
+  const Camera cam = default_camera(head.nx, head.ny, head.nz);
+  RenderRequest req = request(cam, 96, mode_defaults(RenderMode::kSurface));
+  req.rays.jitter = 1;
+  for (const RayParams& r : setup_rays(cam, head.nx, head.ny, head.nz, req.rays).rays)
+    ASSERT_TRUE(ray_inside(r, head.nx, head.ny, head.nz)) << "ray " << r.id;
+  expect_skips_invisible(head, req, "ch2 surface");
+  req.controls = mode_defaults(RenderMode::kMip);
+  expect_skips_invisible(head, req, "ch2 mip");
+  if (test::aal_path().empty()) return;
+  PreprocessOptions labelled;
+  labelled.labels_path = test::aal_path();
+  const RbcImage both = encode_rbc(preprocess(test::ch2_path(), labelled).scene, 3);
+  req.controls = controls(40, 4, {kOpaque, kTranslucent, kInvalid, kInvalid});
+  expect_skips_invisible(both, req, "ch2 + aal, labels opaque, head translucent");
+  req.controls = controls(40, 4, {kInvalid, kOpaque, kInvalid, kInvalid});
+  expect_skips_invisible(both, req, "ch2 + aal, head only");
 }
