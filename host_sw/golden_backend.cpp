@@ -28,12 +28,14 @@ void check_frame(const FrameSetup& s) {
 namespace {
 
 // The golden model on the host's cores. `fast` runs golden_fast.hpp (proved
-// bit-identical to golden_ray by tests/test_render.cpp); the readable
-// golden_ray itself stays available as backend "golden-readable".
+// bit-identical to golden_ray by tests/test_render.cpp and
+// tests/test_golden_fast.cpp); the readable golden_ray itself stays available
+// as backend "golden-readable", the scalar fast path as "golden-scalar".
 class GoldenBackend : public VuBackend {
  public:
-  GoldenBackend(int threads, bool fast) : threads_(threads), fast_(fast) {}
-  std::string name() const override { return fast_ ? "golden" : "golden-readable"; }
+  GoldenBackend(int threads, bool fast, FastKernel kernel = FastKernel::kAuto, std::string name = "golden")
+      : threads_(threads), fast_(fast), kernel_(kernel), name_(fast ? name : "golden-readable") {}
+  std::string name() const override { return name_; }
   void run(const FrameSetup& setup, const std::vector<RayParams>& rays,
            std::vector<RayResult>& results) override {
     check_frame(setup);
@@ -44,19 +46,23 @@ class GoldenBackend : public VuBackend {
       });
       return;
     }
-    // Work is handed out in runs of 64 consecutive rays: with the host's
-    // 8x8 screen blocks, one block, whose rays share cache blocks.
-    constexpr size_t kRun = 64;
+    // Work is handed out in runs of consecutive rays (with the host's 8x8
+    // screen blocks, whole blocks, whose rays share cache blocks). The
+    // vector kernel keeps 16 rays in flight and idles lanes only at the end of
+    // a run, so its runs are longer.
+    const size_t run = kernel_ == FastKernel::kScalar ? 64 : 512;
     const FastImage img = make_fast_image(*setup.image);
-    parallel_for((rays.size() + kRun - 1) / kRun, threads_, [&](size_t c) {
-      const size_t b = c * kRun, e = std::min(rays.size(), b + kRun);
-      fast_golden_rays(img, setup.weights, setup.frame, rays.data() + b, results.data() + b, e - b);
+    parallel_for((rays.size() + run - 1) / run, threads_, [&](size_t c) {
+      const size_t b = c * run, e = std::min(rays.size(), b + run);
+      fast_golden_rays(img, setup.weights, setup.frame, rays.data() + b, results.data() + b, e - b, kernel_);
     }, 1);
   }
 
  private:
   int threads_;
   bool fast_;
+  FastKernel kernel_;
+  std::string name_;
 };
 
 using Factory = std::unique_ptr<VuBackend> (*)(int);
@@ -64,6 +70,9 @@ std::map<std::string, Factory>& registry() {
   static std::map<std::string, Factory> r = {
       {"golden", [](int t) { return make_golden_backend(t); }},
       {"golden-readable", [](int t) -> std::unique_ptr<VuBackend> { return std::make_unique<GoldenBackend>(t, false); }},
+      {"golden-scalar", [](int t) -> std::unique_ptr<VuBackend> {
+         return std::make_unique<GoldenBackend>(t, true, FastKernel::kScalar, "golden-scalar");
+       }},
   };
   return r;
 }

@@ -1,13 +1,22 @@
 #include "golden_fast.hpp"
 
+#include "error.hpp"
 #include "golden_vu.hpp"
 #include "weight_table.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define RBCVR_LANES16 1
+#endif
 
 namespace rbcvr {
 
 FastImage make_fast_image(const RbcImage& img) {
   FastImage f;
   f.slots = img.slots.data();
+  f.bx = img.map.bx;
+  f.by = img.map.by;
+  f.bz = img.map.bz;
   for (uint32_t v = 0; v < 256; ++v) {
     // AddressMap::omega is linear in bits: each axis's share is omega of
     // that coordinate alone (the others 0). Bit 0 of x never matters.
@@ -105,10 +114,262 @@ RayResult one_ray(const FastImage& img, const uint8_t* weights, const FrameParam
   return o;
 }
 
+#ifdef RBCVR_LANES16
+// Sixteen rays in the sixteen 32-bit lanes of AVX-512 registers. Per lane the
+// arithmetic is one_ray's, step for step (masks stand for its branches); the
+// state a lane does not touch this step is kept by masked operations. When a
+// lane's ray ends, the state is spilled to `Lanes`, the result written and the
+// next ray loaded into the lane.
+struct Lanes {
+  static constexpr int kW = 16;
+  alignas(64) uint32_t px[kW], py[kW], pz[kW], fq[kW], rem[kW], shift[kW];
+  alignas(64) uint32_t dx[kW], dy[kW], dz[kW], df[kW];
+  alignas(64) uint32_t opq[kW], vis[kW], emp[kW], dis[kW], bel[kW], ful[kW];
+  alignas(64) uint32_t acc[kMaterials][kW];
+  alignas(64) uint32_t m[kSkipCodes][kW];  // m[s] of lane l at s * 16 + l: one gather
+  uint32_t ray[kW];
+  uint16_t landed = 0;
+};
+
+// Everything up to pop_options (the lambdas included) may use AVX-512; it is
+// only called where the CPU has it (fast_kernel_available).
+// GCC 12's AVX-512 intrinsics start from _mm512_undefined_epi32 (a
+// self-initialised variable), which -Wmaybe-uninitialized reports falsely.
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+void lanes16(const FastImage& img, const uint8_t* weights,
+                                                 const FrameParams& f, const RayParams* rays,
+                                                 RayResult* results, size_t n) {
+  Lanes st;
+  size_t next = 0;
+  // Puts the next ray with N > 0 into lane l (rays of N = 0 visit nothing:
+  // their result is written at once). False if there is none left.
+  auto take = [&](int l) {
+    for (; next < n; ++next) {
+      const RayParams& r = rays[next];
+      if (r.N == 0) {
+        RayResult o;
+        o.id = r.id;
+        results[next] = o;
+        continue;
+      }
+      st.px[l] = r.X & kPositionMask;
+      st.py[l] = r.Y & kPositionMask;
+      st.pz[l] = r.Z & kPositionMask;
+      st.fq[l] = r.F0;
+      st.rem[l] = r.N;
+      st.shift[l] = 8 + 3 * (r.octant & 7u);
+      st.dx[l] = uint32_t(r.dX);
+      st.dy[l] = uint32_t(r.dY);
+      st.dz[l] = uint32_t(r.dZ);
+      st.df[l] = uint32_t(r.dF);
+      st.opq[l] = st.vis[l] = st.emp[l] = st.dis[l] = st.bel[l] = st.ful[l] = 0;
+      for (int t = 0; t < kMaterials; ++t) st.acc[t][l] = 0;
+      for (int k = 0; k < kSkipCodes; ++k) st.m[k][l] = r.m[k];
+      st.landed &= uint16_t(~(1u << l));
+      st.ray[l] = uint32_t(next++);
+      return true;
+    }
+    return false;
+  };
+  auto finish = [&](int l) {
+    RayResult& o = results[st.ray[l]];
+    o = RayResult{};
+    o.id = rays[st.ray[l]].id;
+    for (int t = 0; t < kMaterials; ++t) o.acc[t] = st.acc[t][l];
+    o.opaque = uint8_t(st.opq[l]);
+    o.landed = (st.landed >> l) & 1u;
+    o.count = RayCounters{st.vis[l], st.emp[l], st.dis[l], st.bel[l], st.ful[l]};
+  };
+  __mmask16 active = 0;
+  for (int l = 0; l < Lanes::kW; ++l)
+    if (take(l)) active |= __mmask16(1u << l);
+  if (!active) return;
+
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i one = _mm512_set1_epi32(1), zero = _mm512_setzero_si512();
+  const __m512i ff = _mm512_set1_epi32(0xFF), pos_mask = _mm512_set1_epi32(int(kPositionMask));
+  const __m512i thr = _mm512_set1_epi32(f.threshold);
+  const __m512i landing = _mm512_set1_epi32(int32_t(f.landing_run) + 1);
+  const __m512i acc_max = _mm512_set1_epi32(int(kAccMax)), round = _mm512_set1_epi32(128);
+  const __m512i props = _mm512_setr_epi32(f.materials[0], f.materials[1], f.materials[2], f.materials[3], 0, 0, 0,
+                                          0, 0, 0, 0, 0, 0, 0, 0, 0);
+  // Omega (AddressMap::omega) from the 8.16 positions:
+  //   X[bx-1:1] << 2 | Y[by-1:1] << (bx+1) | Z[bz-1:1] << (bx+by) | Z[0] << 1 | Y[0].
+  const int bx = img.bx, by = img.by;
+  const __m512i xm = _mm512_set1_epi32(int(((1u << (bx - 1)) - 1) << 2));
+  const __m512i ym = _mm512_set1_epi32(int(((1u << (by - 1)) - 1) << (bx + 1)));
+  const __m512i zm = _mm512_set1_epi32(int(((1u << (img.bz - 1)) - 1) << (bx + by)));
+  const unsigned ysh = unsigned(16 - bx), zsh = unsigned(17 - bx - by);  // bx, by <= 8
+  const __m512i two = _mm512_set1_epi32(2), seven = _mm512_set1_epi32(7);
+  const __m512i matv[kMaterials] = {_mm512_set1_epi32(0), _mm512_set1_epi32(1), _mm512_set1_epi32(2),
+                                    _mm512_set1_epi32(3)};
+  const void* slots = img.slots;
+  const void* mtab = &st.m[0][0];
+
+  __m512i px, py, pz, fq, rem, shift, dx, dy, dz, df, opq, vis, emp, dis, bel, ful, acc[kMaterials];
+  __mmask16 landed;
+  auto load = [&] {
+    px = _mm512_load_si512(st.px); py = _mm512_load_si512(st.py); pz = _mm512_load_si512(st.pz);
+    fq = _mm512_load_si512(st.fq); rem = _mm512_load_si512(st.rem); shift = _mm512_load_si512(st.shift);
+    dx = _mm512_load_si512(st.dx); dy = _mm512_load_si512(st.dy); dz = _mm512_load_si512(st.dz);
+    df = _mm512_load_si512(st.df); opq = _mm512_load_si512(st.opq); vis = _mm512_load_si512(st.vis);
+    emp = _mm512_load_si512(st.emp); dis = _mm512_load_si512(st.dis); bel = _mm512_load_si512(st.bel);
+    ful = _mm512_load_si512(st.ful);
+    for (int t = 0; t < kMaterials; ++t) acc[t] = _mm512_load_si512(st.acc[t]);
+    landed = st.landed;
+  };
+  auto store = [&] {
+    _mm512_store_si512(st.px, px); _mm512_store_si512(st.py, py); _mm512_store_si512(st.pz, pz);
+    _mm512_store_si512(st.fq, fq); _mm512_store_si512(st.rem, rem); _mm512_store_si512(st.shift, shift);
+    _mm512_store_si512(st.dx, dx); _mm512_store_si512(st.dy, dy); _mm512_store_si512(st.dz, dz);
+    _mm512_store_si512(st.df, df); _mm512_store_si512(st.opq, opq); _mm512_store_si512(st.vis, vis);
+    _mm512_store_si512(st.emp, emp); _mm512_store_si512(st.dis, dis); _mm512_store_si512(st.bel, bel);
+    _mm512_store_si512(st.ful, ful);
+    for (int t = 0; t < kMaterials; ++t) _mm512_store_si512(st.acc[t], acc[t]);
+    st.landed = landed;
+  };
+  load();
+  while (active) {
+    // Step 1: the element of each active lane's cell.
+    const __m512i om = _mm512_or_si512(
+        _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(px, 15), xm),
+                        _mm512_and_si512(_mm512_srl_epi32(py, _mm_cvtsi32_si128(int(ysh))), ym)),
+        _mm512_or_si512(_mm512_or_si512(_mm512_and_si512(_mm512_srl_epi32(pz, _mm_cvtsi32_si128(int(zsh))), zm),
+                                        _mm512_and_si512(_mm512_srli_epi32(pz, 15), two)),
+                        _mm512_and_si512(_mm512_srli_epi32(py, 16), one)));
+    const __m512i e = _mm512_mask_i32gather_epi32(zero, active, om, slots, 4);
+    vis = _mm512_mask_add_epi32(vis, active, vis, one);
+    // Step 2: classify and process.
+    const __m512i cu = _mm512_and_si512(e, ff);
+    const __mmask16 is_empty = _mm512_mask_cmpeq_epi32_mask(active, cu, zero);
+    const __mmask16 filled = active & ~is_empty;
+    emp = _mm512_mask_add_epi32(emp, is_empty, emp, one);
+    __m512i s = _mm512_maskz_and_epi32(is_empty, _mm512_srlv_epi32(e, shift), seven);
+    if (filled) {
+      const __m512i t = _mm512_and_si512(_mm512_srli_epi32(e, 28), _mm512_set1_epi32(3));
+      const __m512i prop = _mm512_permutexvar_epi32(t, props);
+      const __mmask16 opaque = _mm512_mask_cmpeq_epi32_mask(filled, prop, one);
+      const __mmask16 transl = _mm512_mask_cmpeq_epi32_mask(filled, prop, two);
+      const __mmask16 valid = opaque | transl;
+      dis = _mm512_mask_add_epi32(dis, filled & ~valid, dis, one);
+      const __m512i dc = _mm512_and_si512(_mm512_srli_epi32(e, 8), ff);
+      const __m512i cue = _mm512_and_si512(_mm512_srli_epi32(fq, 8), ff);
+      const __mmask16 below1 = _mm512_mask_cmplt_epu32_mask(valid, cu, thr);
+      const __mmask16 rest = valid & ~below1;
+      // Landed opaque raypoints whose C must reach T and whose largest I cannot raise O: full, nothing else.
+      const __m512i imax = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(cu, cue), round), 8);
+      __mmask16 sure = rest & opaque & landed & _mm512_cmpge_epu32_mask(cu, dc);
+      sure = _mm512_mask_cmpge_epu32_mask(sure, _mm512_sub_epi32(cu, dc), thr);
+      sure = _mm512_mask_cmple_epu32_mask(sure, imax, opq);
+      const __mmask16 work = rest & ~sure;
+      __mmask16 full = sure, below = below1;
+      if (work) {
+        __m512i c = cu;
+        const __mmask16 weighted = _mm512_mask_cmpneq_epi32_mask(work, dc, zero);
+        if (weighted) {
+          // A = D8 << 12 | g << 8 | b << 4 | a; D8 = D >> (4 * X0) (element::corners).
+          const __m512i x0x4 = _mm512_and_si512(_mm512_srli_epi32(px, 14), _mm512_set1_epi32(4));
+          const __m512i d8 = _mm512_and_si512(_mm512_srlv_epi32(e, _mm512_add_epi32(x0x4, _mm512_set1_epi32(16))), ff);
+          const __m512i addr = _mm512_or_si512(
+              _mm512_or_si512(_mm512_slli_epi32(d8, 12), _mm512_and_si512(_mm512_srli_epi32(pz, 4), _mm512_set1_epi32(0xF00))),
+              _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(py, 8), _mm512_set1_epi32(0xF0)),
+                              _mm512_and_si512(_mm512_srli_epi32(px, 12), _mm512_set1_epi32(0xF))));
+          // Bytes are gathered as the aligned word holding them (never past the table's end).
+          const __m512i word = _mm512_mask_i32gather_epi32(zero, weighted, _mm512_andnot_si512(_mm512_set1_epi32(3), addr),
+                                                           weights, 1);
+          const __m512i w = _mm512_and_si512(
+              _mm512_srlv_epi32(word, _mm512_slli_epi32(_mm512_and_si512(addr, _mm512_set1_epi32(3)), 3)), ff);
+          const __m512i wdc = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(w, dc), round), 8);
+          c = _mm512_mask_sub_epi32(c, weighted, cu, wdc);
+        }
+        const __mmask16 below2 = _mm512_mask_cmplt_epi32_mask(work, c, thr);
+        const __mmask16 hit = work & ~below2;
+        below |= below2;
+        full |= hit;
+        if (hit) {
+          const __m512i i = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(c, cue), round), 8);
+          const __mmask16 hit_t = hit & transl;
+          if (hit_t)
+            for (int k = 0; k < kMaterials; ++k) {
+              const __mmask16 mk = _mm512_mask_cmpeq_epi32_mask(hit_t, t, matv[k]);
+              acc[k] = _mm512_mask_min_epu32(acc[k], mk, _mm512_add_epi32(acc[k], i), acc_max);
+            }
+          const __mmask16 hit_o = hit & opaque;
+          opq = _mm512_mask_max_epu32(opq, hit_o, opq, i);
+          const __mmask16 lands = hit_o & ~landed;
+          landed |= lands;
+          rem = _mm512_mask_min_epi32(rem, lands, rem, landing);
+        }
+      }
+      bel = _mm512_mask_add_epi32(bel, below, bel, one);
+      ful = _mm512_mask_add_epi32(ful, full, ful, one);
+    }
+    // Step 3: advance by m[s] raypoints.
+    const __m512i step =
+        _mm512_mask_i32gather_epi32(zero, active, _mm512_add_epi32(_mm512_slli_epi32(s, 4), lane), mtab, 4);
+    px = _mm512_and_si512(_mm512_add_epi32(px, _mm512_mullo_epi32(step, dx)), pos_mask);
+    py = _mm512_and_si512(_mm512_add_epi32(py, _mm512_mullo_epi32(step, dy)), pos_mask);
+    pz = _mm512_and_si512(_mm512_add_epi32(pz, _mm512_mullo_epi32(step, dz)), pos_mask);
+    fq = _mm512_add_epi32(fq, _mm512_mullo_epi32(step, df));
+    rem = _mm512_max_epi32(_mm512_sub_epi32(rem, step), zero);
+    const __mmask16 still = _mm512_mask_cmpgt_epi32_mask(active, rem, zero);
+    __mmask16 ended = active & ~still;
+    active = still;
+    if (ended) {
+      store();
+      while (ended) {
+        const int l = __builtin_ctz(ended);
+        ended &= __mmask16(ended - 1);
+        finish(l);
+        if (take(l)) active |= __mmask16(1u << l);
+      }
+      load();
+    }
+  }
+}
+#pragma GCC diagnostic pop
+#pragma GCC pop_options
+#endif
+
 }  // namespace
 
+bool fast_kernel_available(FastKernel kernel) {
+  switch (kernel) {
+    case FastKernel::kAuto:
+    case FastKernel::kScalar:
+      return true;
+    case FastKernel::kLanes16:
+#ifdef RBCVR_LANES16
+      return __builtin_cpu_supports("avx512f");
+#else
+      return false;
+#endif
+  }
+  return false;
+}
+
+namespace {
+FastKernel resolve(FastKernel k) {
+  if (k != FastKernel::kAuto) return k;
+  static const FastKernel best = fast_kernel_available(FastKernel::kLanes16) ? FastKernel::kLanes16 : FastKernel::kScalar;
+  return best;
+}
+}  // namespace
+
+const char* fast_kernel_name(FastKernel kernel) {
+  return resolve(kernel) == FastKernel::kLanes16 ? "lanes16 (AVX-512)" : "scalar";
+}
+
 void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
-                      RayResult* results, size_t n) {
+                      RayResult* results, size_t n, FastKernel kernel) {
+  kernel = resolve(kernel);
+  if (!fast_kernel_available(kernel)) throw Error(std::string("golden: kernel ") + fast_kernel_name(kernel) + " is not available on this CPU");
+#ifdef RBCVR_LANES16
+  if (kernel == FastKernel::kLanes16) return lanes16(img, weights, f, rays, results, n);
+#endif
   for (size_t i = 0; i < n; ++i) results[i] = one_ray(img, weights, f, rays[i]);
 }
 

@@ -12,7 +12,12 @@
 //  - the element a few raypoints ahead is prefetched (the next position
 //    depends on the element just fetched, so the fetches would otherwise
 //    queue one behind the other);
-//  - the weight look-up is skipped where its result cannot matter.
+//  - the weight look-up is skipped where its result cannot matter;
+//  - with AVX-512 (chosen at run time), sixteen rays advance in lockstep, one
+//    per vector lane: their element and weight fetches are gathers, so the
+//    memory latencies of independent rays overlap, and a lane whose ray has
+//    ended takes the next ray at once (rays end at different times). Each
+//    ray's arithmetic stays its own, so every RayResult is unchanged.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -24,13 +29,23 @@ namespace rbcvr {
 
 struct FastImage {
   const uint32_t* slots = nullptr;
+  uint8_t bx = 2, by = 2, bz = 2;      // the image's AddressMap
   uint32_t ox[256], oy[256], oz[256];  // Omega = ox[x] | oy[y] | oz[z] (x & ~1 implied)
 };
 
 FastImage make_fast_image(const RbcImage& img);
 
-// results[i] = golden_ray(img, weights, frame, rays[i]) for i < n.
+// Which implementation runs the rays. kAuto takes the vector kernel where the
+// CPU has it; the others are for tests and benchmarks, which prove each one
+// identical to golden_ray.
+enum class FastKernel { kAuto, kScalar, kLanes16 };
+bool fast_kernel_available(FastKernel kernel);
+const char* fast_kernel_name(FastKernel kernel);  // what kAuto resolves to, for kAuto
+
+// results[i] = golden_ray(img, weights, frame, rays[i]) for i < n. Throws if
+// `kernel` is not available on this CPU.
 void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameParams& frame,
-                      const RayParams* rays, RayResult* results, size_t n);
+                      const RayParams* rays, RayResult* results, size_t n,
+                      FastKernel kernel = FastKernel::kAuto);
 
 }  // namespace rbcvr
