@@ -11,6 +11,7 @@
 #include "file_io.hpp"
 #include "preprocess.hpp"
 #include "table1.hpp"
+#include "vu_system.hpp"
 #include "weight_table.hpp"
 
 namespace rbcvr::cli {
@@ -22,7 +23,39 @@ struct Table1Args {
   std::string rbc, prefix;
   int size = 256, rmax = kDefaultRmax, threshold = 40, landing = 4, sweep = 8, lines = kCacheLines, threads = 0;
   double step = 0.95;
+  bool clocked = false;
 };
+
+// The clocked HLS system (hls/vu_system.hpp: one or two clocked VUs, the
+// Manhattan cache, PCI burst fills) on the same views, beside the paper's
+// transaction-level model, so the two performance models can be compared.
+std::string clocked_markdown(const RbcImage& img, const Table1Result& t) {
+  std::string md = "\n## Clocked HLS system vs transaction-level model (Manhattan cache, 33 MHz)\n\n"
+                   "| view | VUs | clocks | clocked [ms] | clocked [Hz] | hit ratio | model [ms] | model [Hz] |\n"
+                   "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const ViewResult& v : t.rows) {
+    FrameRays fr = setup_rays(v.camera, img.nx, img.ny, img.nz, t.settings.rays);
+    fr.frame.threshold = v.frame.threshold;
+    fr.frame.landing_run = v.frame.landing_run;
+    for (int m = 0; m < kMaterials; ++m) fr.frame.materials[m] = v.frame.materials[m];
+    const CacheResult& model = v.cache(CacheKind::kManhattan);
+    for (int vus = 1; vus <= 2; ++vus) {
+      hls::SystemConfig cfg;
+      cfg.vus = vus;
+      auto cache = make_cache(CacheKind::kManhattan, t.settings.lines);
+      cache->invalidate();
+      const hls::SystemStats st = hls::run_system(img, weight_table().data(), fr.frame, fr.rays, *cache, cfg);
+      if (st.errors) throw Error("clocked system: a VU raised its error flag on view " + v.name);
+      const FrameTiming& ft = vus == 1 ? model.one_vu : model.two_vu;
+      char row[256];
+      std::snprintf(row, sizeof row, "| %s | %d | %llu | %.1f | %.2f | %.1f%% | %.1f | %.2f |\n", v.name.c_str(), vus,
+                    static_cast<unsigned long long>(st.clocks), st.ns() * 1e-6, st.frame_rate_hz(),
+                    100.0 * st.hit_ratio(), ft.ns * 1e-6, ft.frame_rate_hz());
+      md += row;
+    }
+  }
+  return md;
+}
 
 int run_table1_cmd(const Table1Args& a) {
   // Everything the user typed is checked before any work or output.
@@ -56,7 +89,8 @@ int run_table1_cmd(const Table1Args& a) {
   s.threads = a.threads;
   s.sweep_steps = a.sweep;
   const Table1Result t = run_table1(img, weight_table().data(), source, s);
-  const std::string md = table1_markdown(t);
+  std::string md = table1_markdown(t);
+  if (a.clocked) md += clocked_markdown(img, t);
   std::fputs(md.c_str(), stdout);
   if (!a.prefix.empty()) {
     write_file_atomic(a.prefix + ".json", table1_json(t));
@@ -84,6 +118,8 @@ const Registration reg{
       sub.add_option("--lines", a->lines, "cache lines")->capture_default_str();
       sub.add_option("--sweep", a->sweep, "views in the far-to-walk-through sweep")->capture_default_str();
       sub.add_option("--threads", a->threads, "worker threads (0 = all cores)")->capture_default_str();
+      sub.add_flag("--clocked", a->clocked,
+                   "also run the clocked HLS system (1 and 2 VUs) on both views, beside the transaction-level model");
       return [a] { return run_table1_cmd(*a); };
     }};
 
