@@ -4,6 +4,7 @@
 
 #include "encoder.hpp"
 #include "file_io.hpp"
+#include "hls_backend.hpp"
 #include "nifti_io.hpp"
 #include "support.hpp"
 #include "test_vectors.hpp"
@@ -78,6 +79,17 @@ TEST_P(FrameVectors, BackendReproducesResults) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Golden, FrameVectors,
+// Every back end behind the VuBackend interface meets the same vectors.
+static const bool hls_registered = (register_hls_backend(), true);
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, FrameVectors,
                          ::testing::Combine(::testing::Values("surface", "mip", "mixed", "blend"),
-                                            ::testing::Values("golden"), ::testing::Bool()));
+                                            ::testing::Values("golden", "golden-readable", "hls"),
+                                            ::testing::Bool()),
+                         [](const auto& info) {
+                           std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param) +
+                                              (std::get<2>(info.param) ? "_noskip" : "_skip");
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
