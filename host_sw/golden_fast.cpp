@@ -124,6 +124,7 @@ struct Lanes {
   static constexpr int kW = 16;
   alignas(64) uint32_t px[kW], py[kW], pz[kW], fq[kW], rem[kW], shift[kW];
   alignas(64) uint32_t dx[kW], dy[kW], dz[kW], df[kW];
+  alignas(64) uint32_t ax[kW], ay[kW], az[kW];  // kAhead * m[0] * d: the prefetch distance
   alignas(64) uint32_t opq[kW], vis[kW], emp[kW], dis[kW], bel[kW], ful[kW];
   alignas(64) uint32_t acc[kMaterials][kW];
   alignas(64) uint32_t m[kSkipCodes][kW];  // m[s] of lane l at s * 16 + l: one gather
@@ -139,9 +140,9 @@ struct Lanes {
 #pragma GCC target("avx512f")
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-void lanes16(const FastImage& img, const uint8_t* weights,
-                                                 const FrameParams& f, const RayParams* rays,
-                                                 RayResult* results, size_t n) {
+template <uint32_t kAhead>
+void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
+             RayResult* results, size_t n) {
   Lanes st;
   size_t next = 0;
   // Puts the next ray with N > 0 into lane l (rays of N = 0 visit nothing:
@@ -165,6 +166,9 @@ void lanes16(const FastImage& img, const uint8_t* weights,
       st.dy[l] = uint32_t(r.dY);
       st.dz[l] = uint32_t(r.dZ);
       st.df[l] = uint32_t(r.dF);
+      st.ax[l] = kAhead * r.m[0] * uint32_t(r.dX);
+      st.ay[l] = kAhead * r.m[0] * uint32_t(r.dY);
+      st.az[l] = kAhead * r.m[0] * uint32_t(r.dZ);
       st.opq[l] = st.vis[l] = st.emp[l] = st.dis[l] = st.bel[l] = st.ful[l] = 0;
       for (int t = 0; t < kMaterials; ++t) st.acc[t][l] = 0;
       for (int k = 0; k < kSkipCodes; ++k) st.m[k][l] = r.m[k];
@@ -206,6 +210,14 @@ void lanes16(const FastImage& img, const uint8_t* weights,
   const __m512i two = _mm512_set1_epi32(2), seven = _mm512_set1_epi32(7);
   const __m512i matv[kMaterials] = {_mm512_set1_epi32(0), _mm512_set1_epi32(1), _mm512_set1_epi32(2),
                                     _mm512_set1_epi32(3)};
+  auto omega = [&](__m512i x, __m512i y, __m512i z) {
+    return _mm512_or_si512(
+        _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(x, 15), xm),
+                        _mm512_and_si512(_mm512_srl_epi32(y, _mm_cvtsi32_si128(int(ysh))), ym)),
+        _mm512_or_si512(_mm512_or_si512(_mm512_and_si512(_mm512_srl_epi32(z, _mm_cvtsi32_si128(int(zsh))), zm),
+                                        _mm512_and_si512(_mm512_srli_epi32(z, 15), two)),
+                        _mm512_and_si512(_mm512_srli_epi32(y, 16), one)));
+  };
   const void* slots = img.slots;
   const void* mtab = &st.m[0][0];
 
@@ -234,13 +246,16 @@ void lanes16(const FastImage& img, const uint8_t* weights,
   load();
   while (active) {
     // Step 1: the element of each active lane's cell.
-    const __m512i om = _mm512_or_si512(
-        _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(px, 15), xm),
-                        _mm512_and_si512(_mm512_srl_epi32(py, _mm_cvtsi32_si128(int(ysh))), ym)),
-        _mm512_or_si512(_mm512_or_si512(_mm512_and_si512(_mm512_srl_epi32(pz, _mm_cvtsi32_si128(int(zsh))), zm),
-                                        _mm512_and_si512(_mm512_srli_epi32(pz, 15), two)),
-                        _mm512_and_si512(_mm512_srli_epi32(py, 16), one)));
-    const __m512i e = _mm512_mask_i32gather_epi32(zero, active, om, slots, 4);
+    const __m512i e = _mm512_mask_i32gather_epi32(zero, active, omega(px, py, pz), slots, 4);
+    if constexpr (kAhead > 0) {
+      // Touch the elements kAhead raypoints on (assuming no skip, as inside
+      // objects, where the fetches cost most), so that they are cached by then.
+      alignas(64) uint32_t ahead[Lanes::kW];
+      _mm512_store_si512(ahead, omega(_mm512_and_si512(_mm512_add_epi32(px, _mm512_load_si512(st.ax)), pos_mask),
+                                      _mm512_and_si512(_mm512_add_epi32(py, _mm512_load_si512(st.ay)), pos_mask),
+                                      _mm512_and_si512(_mm512_add_epi32(pz, _mm512_load_si512(st.az)), pos_mask)));
+      for (int l = 0; l < Lanes::kW; ++l) __builtin_prefetch(img.slots + ahead[l]);
+    }
     vis = _mm512_mask_add_epi32(vis, active, vis, one);
     // Step 2: classify and process.
     const __m512i cu = _mm512_and_si512(e, ff);
@@ -308,8 +323,9 @@ void lanes16(const FastImage& img, const uint8_t* weights,
       ful = _mm512_mask_add_epi32(ful, full, ful, one);
     }
     // Step 3: advance by m[s] raypoints.
-    const __m512i step =
-        _mm512_mask_i32gather_epi32(zero, active, _mm512_add_epi32(_mm512_slli_epi32(s, 4), lane), mtab, 4);
+    // m[0] for filled lanes (s = 0); the table only where a lane skips.
+    __m512i step = _mm512_load_si512(st.m[0]);
+    if (is_empty) step = _mm512_mask_i32gather_epi32(step, is_empty, _mm512_add_epi32(_mm512_slli_epi32(s, 4), lane), mtab, 4);
     px = _mm512_and_si512(_mm512_add_epi32(px, _mm512_mullo_epi32(step, dx)), pos_mask);
     py = _mm512_and_si512(_mm512_add_epi32(py, _mm512_mullo_epi32(step, dy)), pos_mask);
     pz = _mm512_and_si512(_mm512_add_epi32(pz, _mm512_mullo_epi32(step, dz)), pos_mask);
@@ -368,7 +384,10 @@ void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameP
   kernel = resolve(kernel);
   if (!fast_kernel_available(kernel)) throw Error(std::string("golden: kernel ") + fast_kernel_name(kernel) + " is not available on this CPU");
 #ifdef RBCVR_LANES16
-  if (kernel == FastKernel::kLanes16) return lanes16(img, weights, f, rays, results, n);
+  if (kernel == FastKernel::kLanes16) {
+    // Four raypoints ahead measured best on ch2 (2 to 8 tried; 0 is 1.5x slower on the surface).
+    return lanes16<4>(img, weights, f, rays, results, n);
+  }
 #endif
   for (size_t i = 0; i < n; ++i) results[i] = one_ray(img, weights, f, rays[i]);
 }

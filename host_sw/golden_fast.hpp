@@ -1,17 +1,17 @@
 // A fast path of the golden model: the same per-raypoint function as
 // golden_ray (golden_vu.hpp), restructured for a CPU. tests/test_render.cpp
-// proves it bit-identical to golden_ray, counters included, on rendered
-// frames and on constrained-random rays (wrapping positions, reserved
-// material codes, odd skip tables).
+// and tests/test_golden_fast.cpp prove each kernel bit-identical to golden_ray,
+// counters included, on rendered frames and on constrained-random rays
+// (wrapping positions, reserved material codes, odd skip tables, lane seams).
 //
 // What differs is only how the work is scheduled, not what is computed:
 //  - the element address Omega is three table look-ups OR-ed together
 //    (Omega is a bit-field concatenation, so it splits per axis);
 //  - the eight skip increments m[s]*d per ray are precomputed, as the paper's
 //    SRAM-based incrementers do (figure 12);
-//  - the element a few raypoints ahead is prefetched (the next position
-//    depends on the element just fetched, so the fetches would otherwise
-//    queue one behind the other);
+//  - the element a few raypoints ahead is prefetched, in both kernels (the
+//    next position depends on the element just fetched, so the fetches
+//    would otherwise queue one behind the other);
 //  - the weight look-up is skipped where its result cannot matter;
 //  - with AVX-512 (chosen at run time), sixteen rays advance in lockstep, one
 //    per vector lane: their element and weight fetches are gathers, so the
