@@ -17,6 +17,10 @@ std::vector<glm::dvec3> light_directions(const ShadingOptions& o) {
   if (!(o.ambient >= 0 && o.ambient <= 1)) throw Error("--ambient " + std::to_string(o.ambient) + " out of range 0..1");
   const double len = glm::length(o.key);
   if (!(len > 0) || !std::isfinite(len)) throw Error("light key direction must be a non-zero finite vector");
+  if (o.smooth_order < 2 || o.smooth_order > 14 || o.smooth_order % 2)
+    throw Error("shading: smoothing order " + std::to_string(o.smooth_order) + " is not even in 2..14");
+  if (!(o.surface_gradient > 0) || !std::isfinite(o.surface_gradient))
+    throw Error("shading: surface gradient " + std::to_string(o.surface_gradient) + " must be positive");
   const glm::dvec3 k = o.key / len;
   std::vector<glm::dvec3> out;
   if (o.lights == 1) return {k};
@@ -57,19 +61,28 @@ double diffuse_term(const glm::dvec3& n, const std::vector<glm::dvec3>& lights) 
 
 namespace {
 
-// [1 2 1] along one axis (weights not divided: exact integers), zero outside
-// the volume. Three passes give at most 64 * 255 = 16320, so uint16 holds it.
-// The y and z passes stream whole rows / planes.
+// One axis of the binomial smoothing: the kernel C(m, k) / 2^m, k = 0..m
+// (order m even, centred), zero outside the volume, rounded to nearest.
+// Values are opacity * 256 * 255 (at most 65280) before and after, so uint16
+// holds them and uint32 holds the sums (m <= 14). The y and z passes stream
+// whole rows / planes.
 void smooth_axis(const std::vector<uint16_t>& in, std::vector<uint16_t>& out, int nx, int ny, int nz, int axis,
-                 int threads) {
+                 int order, int threads) {
+  std::vector<uint32_t> w(size_t(order) + 1, 1);
+  for (int k = 1; k <= order; ++k) w[size_t(k)] = w[size_t(k - 1)] * uint32_t(order - k + 1) / uint32_t(k);
+  const int half = order / 2;
+  const uint32_t round = 1u << (order - 1);
   const size_t sy = size_t(nx), sz = size_t(nx) * ny;
   if (axis == 0) {
     parallel_for(size_t(ny) * nz, threads, [&](size_t row) {
       const uint16_t* a = &in[row * size_t(nx)];
       uint16_t* b = &out[row * size_t(nx)];
-      b[0] = uint16_t(2 * a[0] + (nx > 1 ? a[1] : 0));
-      for (int x = 1; x + 1 < nx; ++x) b[x] = uint16_t(a[x - 1] + 2 * a[x] + a[x + 1]);
-      if (nx > 1) b[nx - 1] = uint16_t(a[nx - 2] + 2 * a[nx - 1]);
+      for (int x = 0; x < nx; ++x) {
+        uint32_t acc = round;
+        const int k0 = std::max(0, half - x), k1 = std::min(order, nx - 1 - x + half);
+        for (int k = k0; k <= k1; ++k) acc += w[size_t(k)] * a[x + k - half];
+        b[x] = uint16_t(acc >> order);
+      }
     }, 64);
     return;
   }
@@ -80,15 +93,16 @@ void smooth_axis(const std::vector<uint16_t>& in, std::vector<uint16_t>& out, in
   parallel_for(outer * size_t(len), threads, [&](size_t job) {
     const size_t o = job / size_t(len);
     const int p = int(job % size_t(len));
-    const size_t base = o * (axis == 1 ? sz : 0) + size_t(p) * stride;
-    const uint16_t* c = &in[base];
-    uint16_t* b = &out[base];
-    const uint16_t* l = p > 0 ? c - stride : nullptr;
-    const uint16_t* r = p + 1 < len ? c + stride : nullptr;
-    if (l && r)
-      for (size_t i = 0; i < run; ++i) b[i] = uint16_t(l[i] + 2 * c[i] + r[i]);
-    else
-      for (size_t i = 0; i < run; ++i) b[i] = uint16_t((l ? l[i] : 0) + 2 * c[i] + (r ? r[i] : 0));
+    const size_t base0 = o * (axis == 1 ? sz : 0);
+    std::vector<uint32_t> acc(run, round);
+    const int k0 = std::max(0, half - p), k1 = std::min(order, len - 1 - p + half);
+    for (int k = k0; k <= k1; ++k) {
+      const uint16_t* c = &in[base0 + size_t(p + k - half) * stride];
+      const uint32_t wk = w[size_t(k)];
+      for (size_t i = 0; i < run; ++i) acc[i] += wk * c[i];
+    }
+    uint16_t* b = &out[base0 + size_t(p) * stride];
+    for (size_t i = 0; i < run; ++i) b[i] = uint16_t(acc[i] >> order);
   }, 1);
 }
 
@@ -104,8 +118,9 @@ ShadedScene shade(const Classification& c, const std::vector<MaterialDef>& mater
   out.material = c.tags;
   std::vector<uint16_t> field(n), tmp(n);
   const size_t sy = size_t(nx), sz = size_t(nx) * ny;
-  // Smoothed values are opacity * 255 * 64; central differences halve the step.
-  const double to_alpha = 1.0 / (2.0 * 64.0 * 255.0);
+  // Smoothed values are opacity * 255 * 256; central differences halve the step.
+  const double to_alpha = 1.0 / (2.0 * 256.0 * 255.0);
+  const double g0 = o.surface_gradient;
   const double ka = o.ambient;
   for (size_t t = 0; t < materials.size(); ++t) {
     if (c.counts[t] == 0) continue;
@@ -114,11 +129,11 @@ ShadedScene shade(const Classification& c, const std::vector<MaterialDef>& mater
     constexpr size_t kChunk = 1 << 16;
     parallel_for((n + kChunk - 1) / kChunk, o.threads, [&](size_t ch) {
       const size_t end = std::min(n, (ch + 1) * kChunk);
-      for (size_t i = ch * kChunk; i < end; ++i) field[i] = c.tags.data[i] == t ? c.alpha[i] : 0;
+      for (size_t i = ch * kChunk; i < end; ++i) field[i] = c.tags.data[i] == t ? uint16_t(c.alpha[i] << 8) : 0;
     }, 1);
-    smooth_axis(field, tmp, nx, ny, nz, 0, o.threads);
-    smooth_axis(tmp, field, nx, ny, nz, 1, o.threads);
-    smooth_axis(field, tmp, nx, ny, nz, 2, o.threads);
+    smooth_axis(field, tmp, nx, ny, nz, 0, o.smooth_order, o.threads);
+    smooth_axis(tmp, field, nx, ny, nz, 1, o.smooth_order, o.threads);
+    smooth_axis(field, tmp, nx, ny, nz, 2, o.smooth_order, o.threads);
     const std::vector<uint16_t>& s = tmp;
     const bool surface = materials[t].mode == MaterialMode::surface;
     parallel_for(size_t(ny) * nz, o.threads, [&](size_t row) {
@@ -136,8 +151,8 @@ ShadedScene shade(const Classification& c, const std::vector<MaterialDef>& mater
         if (ix == 0 && iy == 0 && iz == 0) {  // homogeneous: no surface, no normal
           value = surface ? 0.0 : a * (ka + (1 - ka) * kFlatDiffuse);
         } else {
-          const double len = std::sqrt(double(ix * ix + iy * iy + iz * iz));
-          const double strength = std::min(1.0, len * to_alpha / kSurfaceGradient);
+          const double len = std::sqrt(double(ix) * ix + double(iy) * iy + double(iz) * iz);
+          const double strength = std::min(1.0, len * to_alpha / g0);
           // The opacity rises into the material, so the outward normal is -grad.
           const double diffuse = diffuse_scaled(glm::dvec3(-ix, -iy, -iz) / len, lights, scale);
           if (surface) value = a * strength * (ka + (1 - ka) * diffuse);
