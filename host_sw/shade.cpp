@@ -64,8 +64,9 @@ namespace {
 // One axis of the binomial smoothing: the kernel C(m, k) / 2^m, k = 0..m
 // (order m even, centred), zero outside the volume, rounded to nearest.
 // Values are opacity * 256 * 255 (at most 65280) before and after, so uint16
-// holds them and uint32 holds the sums (m <= 14). The y and z passes stream
-// whole rows / planes.
+// holds them and uint32 holds the sums (m <= 14). Every pass works on whole
+// lines of contiguous values (a row for x, a row of rows for y, a plane for z):
+// one tap at a time over the line, which the compiler vectorises.
 void smooth_axis(const std::vector<uint16_t>& in, std::vector<uint16_t>& out, int nx, int ny, int nz, int axis,
                  int order, int threads) {
   std::vector<uint32_t> w(size_t(order) + 1, 1);
@@ -74,35 +75,47 @@ void smooth_axis(const std::vector<uint16_t>& in, std::vector<uint16_t>& out, in
   const uint32_t round = 1u << (order - 1);
   const size_t sy = size_t(nx), sz = size_t(nx) * ny;
   if (axis == 0) {
-    parallel_for(size_t(ny) * nz, threads, [&](size_t row) {
-      const uint16_t* a = &in[row * size_t(nx)];
-      uint16_t* b = &out[row * size_t(nx)];
-      for (int x = 0; x < nx; ++x) {
-        uint32_t acc = round;
-        const int k0 = std::max(0, half - x), k1 = std::min(order, nx - 1 - x + half);
-        for (int k = k0; k <= k1; ++k) acc += w[size_t(k)] * a[x + k - half];
-        b[x] = uint16_t(acc >> order);
+    constexpr size_t kRows = 16;
+    const size_t rows = size_t(ny) * nz;
+    parallel_for((rows + kRows - 1) / kRows, threads, [&](size_t job) {
+      std::vector<uint32_t> acc(static_cast<size_t>(nx));
+      for (size_t row = job * kRows; row < std::min(rows, (job + 1) * kRows); ++row) {
+        const uint16_t* a = &in[row * size_t(nx)];
+        std::fill(acc.begin(), acc.end(), round);
+        for (int k = 0; k <= order; ++k) {
+          const int d = k - half;  // acc[x] += w[k] * a[x + d] where 0 <= x + d < nx
+          const int x0 = std::max(0, -d), x1 = std::min(nx, nx - d);
+          const uint32_t wk = w[size_t(k)];
+          for (int x = x0; x < x1; ++x) acc[size_t(x)] += wk * a[x + d];
+        }
+        uint16_t* b = &out[row * size_t(nx)];
+        for (int x = 0; x < nx; ++x) b[x] = uint16_t(acc[size_t(x)] >> order);
       }
-    }, 64);
+    }, 1);
     return;
   }
   const size_t stride = axis == 1 ? sy : sz;
   const int len = axis == 1 ? ny : nz;
   const size_t run = axis == 1 ? size_t(nx) : size_t(nx) * ny;  // contiguous values per line position
   const size_t outer = axis == 1 ? size_t(nz) : 1;
-  parallel_for(outer * size_t(len), threads, [&](size_t job) {
-    const size_t o = job / size_t(len);
-    const int p = int(job % size_t(len));
+  const size_t per_job = axis == 1 ? 8 : 1;  // line positions per job
+  const size_t jobs_per_outer = (size_t(len) + per_job - 1) / per_job;
+  parallel_for(outer * jobs_per_outer, threads, [&](size_t job) {
+    const size_t o = job / jobs_per_outer;
     const size_t base0 = o * (axis == 1 ? sz : 0);
-    std::vector<uint32_t> acc(run, round);
-    const int k0 = std::max(0, half - p), k1 = std::min(order, len - 1 - p + half);
-    for (int k = k0; k <= k1; ++k) {
-      const uint16_t* c = &in[base0 + size_t(p + k - half) * stride];
-      const uint32_t wk = w[size_t(k)];
-      for (size_t i = 0; i < run; ++i) acc[i] += wk * c[i];
+    std::vector<uint32_t> acc(run);
+    const int p0 = int((job % jobs_per_outer) * per_job), p1 = std::min(len, p0 + int(per_job));
+    for (int p = p0; p < p1; ++p) {
+      std::fill(acc.begin(), acc.end(), round);
+      const int k0 = std::max(0, half - p), k1 = std::min(order, len - 1 - p + half);
+      for (int k = k0; k <= k1; ++k) {
+        const uint16_t* c = &in[base0 + size_t(p + k - half) * stride];
+        const uint32_t wk = w[size_t(k)];
+        for (size_t i = 0; i < run; ++i) acc[i] += wk * c[i];
+      }
+      uint16_t* b = &out[base0 + size_t(p) * stride];
+      for (size_t i = 0; i < run; ++i) b[i] = uint16_t(acc[i] >> order);
     }
-    uint16_t* b = &out[base0 + size_t(p) * stride];
-    for (size_t i = 0; i < run; ++i) b[i] = uint16_t(acc[i] >> order);
   }, 1);
 }
 
@@ -153,12 +166,15 @@ ShadedScene shade(const Classification& c, const std::vector<MaterialDef>& mater
         } else {
           const double len = std::sqrt(double(ix) * ix + double(iy) * iy + double(iz) * iz);
           const double strength = std::min(1.0, len * to_alpha / g0);
-          // The opacity rises into the material, so the outward normal is -grad.
-          const double diffuse = diffuse_scaled(glm::dvec3(-ix, -iy, -iz) / len, lights, scale);
+          // The opacity rises into the material, so the outward normal is -grad / |grad|;
+          // the division by |grad| is done once, after the sum over the lights.
+          double sum = 0;
+          for (const auto& l : lights) sum += std::max(0.0, -(ix * l.x + iy * l.y + iz * l.z));
+          const double diffuse = std::min(1.0, sum * scale / len);
           if (surface) value = a * strength * (ka + (1 - ka) * diffuse);
           else value = a * (ka + (1 - ka) * (strength * diffuse + (1 - strength) * kFlatDiffuse));
         }
-        out.intensity.data[i] = uint8_t(std::clamp(std::lround(255.0 * value), 0L, 255L));
+        out.intensity.data[i] = uint8_t(std::min(255.0, 255.0 * value + 0.5));  // value >= 0: round half up
       }
     }, 4);
   }
