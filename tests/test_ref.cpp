@@ -242,8 +242,9 @@ TEST(Ref, GoldenAgainstRefOnCh2StaysAboveFloor) {
   // The accuracy of the whole accelerator pipeline (BTC compression, per-block
   // materials, the weight PROM, 4-bit offsets, 8-bit depth cue) on the default
   // scene: the far view of ch2's thresholded head surface, 256x256 rays.
-  // Measured 34.9 dB and SSIM 0.947 (docs/accuracy.md); the floors sit a few dB
-  // and a few hundredths below, so a regression in any model shows.
+  // Measured 38.7 dB and SSIM 0.984 (docs/accuracy.md; 34.9 dB and 0.947 before
+  // surfaces were shaded as a band, docs/preprocessing.md "Shading quality"); the
+  // floors sit a few dB and a few hundredths below, so a regression in any model shows.
   const std::string ch2 = test::ch2_path();
   if (ch2.empty()) GTEST_SKIP() << "mricron's ch2.nii.gz is not installed";
   PreprocessOptions po;
@@ -264,8 +265,8 @@ TEST(Ref, GoldenAgainstRefOnCh2StaysAboveFloor) {
   const double p = psnr(pg, pr), s = ssim(pg, pr);
   RecordProperty("psnr_db", std::to_string(p));
   RecordProperty("ssim", std::to_string(s));
-  EXPECT_GT(p, 32.0);
-  EXPECT_GT(s, 0.92);
+  EXPECT_GT(p, 35.5);
+  EXPECT_GT(s, 0.96);
   EXPECT_LT(p, 60.0);  // not identical: ref really is another renderer
 }
 

@@ -24,7 +24,7 @@ struct RenderArgs {
   std::string source, out_png, stats, export_dir, save_frames;
   std::string eye, target, up, materials, weights = "1,1,1,1,1", cue;
   std::string mode = "surface", backend = "golden", labels, classes;
-  double fov = NAN, step = 0.95, jitter = 1;
+  double fov = NAN, step = 0.95, jitter = 0;
   bool resample = false, compare_ref = false;
   int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax;
 };
