@@ -180,6 +180,41 @@ TEST(Shade, SphereIsLitFromTheKeyAndSurfaceModeHollowsIt) {
   EXPECT_EQ(shr.intensity.at(0, 0, 0), 0) << "removed voxels are empty";
 }
 
+TEST(Shade, SurfaceIsABandWithAFlatShade) {
+  // docs/preprocessing.md, "Shading quality": along the normal into a lit surface,
+  // several voxels carry nearly the peak intensity (the landing run's maximum
+  // must not depend on the sample phase): 225 224 221 177 with the defaults, 245
+  // 241 117 with the former [1 2 1] and 0.1 (on ch2, whose skin ramps, the former
+  // peak was narrower still: tests/test_shading_quality.cpp).
+  const SyntheticScene s = make_synthetic("synthetic:spheres:40");
+  const auto m = parse_material_spec("ball:range=43-255:surface");
+  const Classification c = classify(s.volume, nullptr, m);
+  auto band = [&](const ShadingOptions& o) {
+    const ShadedScene sh = shade(c, m, o);
+    // Straight down the +y axis from the top of the ball: the normal is +y.
+    int peak = 0, near = 0;
+    for (int y = 39; y >= 20; --y) peak = std::max(peak, int(sh.intensity.at(20, y, 20)));
+    for (int y = 39; y >= 20; --y) near += sh.intensity.at(20, y, 20) >= peak - 10;
+    return near;
+  };
+  EXPECT_GE(band(ShadingOptions{}), 3);
+  ShadingOptions old;
+  old.smooth_order = 2;
+  old.surface_gradient = 0.1;
+  EXPECT_LE(band(old), 2);
+}
+
+TEST(Shade, SmoothingOptionsAreChecked) {
+  for (int order : {0, 3, 16}) {
+    ShadingOptions o;
+    o.smooth_order = order;
+    EXPECT_ERROR_HAS(light_directions(o), "smoothing order " + std::to_string(order));
+  }
+  ShadingOptions o;
+  o.surface_gradient = 0;
+  EXPECT_ERROR_HAS(light_directions(o), "surface gradient");
+}
+
 TEST(Shade, ResultDoesNotDependOnThreadCount) {
   PreprocessOptions one, two;
   one.threads = 1;
