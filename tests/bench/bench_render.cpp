@@ -1,7 +1,8 @@
 // Frame time of the golden renderer on the ch2 head, 256x256 rays, default
 // camera, surface and MIP, 2 threads. The reference point (VTK 9.1's CPU
 // fixed-point ray caster on the same head, 2 threads): ~15 ms shaded surface,
-// ~31 ms MIP. "Frame" = host ray setup + the VU backend; "VU" = backend alone.
+// ~31 ms MIP. "Frame" = host ray setup + the VU backend; "VU" = backend alone
+// (backend "golden": the 16-lane AVX-512 kernel where the CPU has it).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -90,6 +91,11 @@ RBCVR_BENCH(BM_Frame, RenderMode::kSurface, ch2_surface);
 RBCVR_BENCH(BM_Frame, RenderMode::kMip, ch2_mip);
 RBCVR_BENCH(BM_VuOnly, RenderMode::kSurface, ch2_surface);
 RBCVR_BENCH(BM_VuOnly, RenderMode::kMip, ch2_mip);
+// The previous fast path (one ray at a time, scalar), same run: the speed-up of the 16-lane kernel.
+BENCHMARK_CAPTURE(BM_VuOnly, ch2_surface_scalar, RenderMode::kSurface, "golden-scalar")
+    ->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_VuOnly, ch2_mip_scalar, RenderMode::kMip, "golden-scalar")
+    ->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 // The readable golden_ray, for the speed-up of the fast path.
 BENCHMARK_CAPTURE(BM_VuOnly, ch2_surface_readable, RenderMode::kSurface, "golden-readable")
     ->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)->ReportAggregatesOnly(true);
@@ -134,4 +140,5 @@ void BM_SmallMip(benchmark::State& state, const char* backend_name) {
 }
 }  // namespace
 BENCHMARK_CAPTURE(BM_SmallMip, fast, "golden")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SmallMip, scalar, "golden-scalar")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SmallMip, readable, "golden-readable")->Unit(benchmark::kMillisecond);
