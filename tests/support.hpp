@@ -3,6 +3,7 @@
 #pragma once
 #include <string>
 
+#include "error.hpp"
 #include "rbc_format.hpp"
 
 namespace rbcvr::test {
@@ -19,5 +20,16 @@ std::string aal_path();
 
 // Runs a shell command and returns its exit status; its output goes to `log`.
 int run_command(const std::string& cmd, std::string* log = nullptr);
+
+// The message of the rbcvr::Error that f() throws, or "(no error)".
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 }  // namespace rbcvr::test

@@ -39,15 +39,7 @@ ShadedScene random_scene(int nx, int ny, int nz, unsigned seed, double fill) {
   return s;
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 }  // namespace
 

@@ -26,15 +26,7 @@ using namespace rbcvr;
 
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 #define EXPECT_ERROR_HAS(expr, text)                                    \
   do {                                                                  \
