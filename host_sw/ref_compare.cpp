@@ -96,11 +96,11 @@ std::string format_ref_comparison(const RefComparison& c) {
   return out;
 }
 
-std::string diff_png_path(const std::string& png) {
+std::string beside_png(const std::string& png, const std::string& suffix) {
   const std::string ext = ".png";
   if (png.size() > ext.size() && png.compare(png.size() - ext.size(), ext.size(), ext) == 0)
-    return png.substr(0, png.size() - ext.size()) + ".diff.png";
-  return png + ".diff.png";
+    return png.substr(0, png.size() - ext.size()) + "." + suffix + ".png";
+  return png + "." + suffix + ".png";
 }
 
 }  // namespace rbcvr

@@ -42,7 +42,9 @@ RefComparison compare_with_ref(const ShadedScene& scene, const RenderOutput& gol
 // "ref composed  PSNR 31.20 dB  SSIM 0.9412" lines, for the CLI.
 std::string format_ref_comparison(const RefComparison& c);
 
-// Where the difference image goes beside a PNG: out.png -> out.diff.png.
-std::string diff_png_path(const std::string& png_path);
+// Where a companion image goes beside a PNG: (out.png, "diff") -> out.diff.png.
+std::string beside_png(const std::string& png_path, const std::string& suffix);
+inline std::string diff_png_path(const std::string& png_path) { return beside_png(png_path, "diff"); }
+inline std::string ref_png_path(const std::string& png_path) { return beside_png(png_path, "ref"); }
 
 }  // namespace rbcvr

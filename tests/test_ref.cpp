@@ -309,6 +309,7 @@ TEST(RefCompare, ComparesFramesOfARendering) {
   EXPECT_EQ(c.ref_totals.visited, c.ref_totals.empty + c.ref_totals.discarded + c.ref_totals.below + c.ref_totals.full);
   EXPECT_EQ(diff_png_path("out/a.png"), "out/a.diff.png");
   EXPECT_EQ(diff_png_path("a"), "a.diff.png");
+  EXPECT_EQ(ref_png_path("out/a.png"), "out/a.ref.png");
 
   // Translucent: the accumulator frames are compared on ref's scale.
   req.controls = mode_defaults(RenderMode::kTranslucent);
@@ -329,6 +330,9 @@ TEST(RefCompare, RenderCommandPrintsMetricsAndWritesDiff) {
   EXPECT_NE(log.find("ref composed  PSNR"), std::string::npos) << log;
   EXPECT_TRUE(std::filesystem::exists(dir + "/s.png"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/s.diff.png"));
+  ASSERT_TRUE(std::filesystem::exists(dir + "/s.ref.png"));
+  EXPECT_GT(std::filesystem::file_size(dir + "/s.ref.png"), 100u);
+  EXPECT_NE(log.find("reference   -> " + dir + "/s.ref.png"), std::string::npos) << log;
   // An .rbc has no uncompressed scene: refused before any work.
   EXPECT_EQ(test::run_command(std::string(RBCVR_CLI) + " render " + test::data_path("vectors/scene.rbc") +
                                   " --compare-ref -o " + dir + "/r.png",

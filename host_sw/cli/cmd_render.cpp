@@ -114,7 +114,10 @@ int run_render(const RenderArgs& a) {
   }
   // Every output is complete in memory before the first is written.
   write_png(a.out_png, screen);
-  if (a.compare_ref) write_png(diff_png_path(a.out_png), upscale_bilinear(cmp.diff, co.upscale));
+  if (a.compare_ref) {
+    write_png(diff_png_path(a.out_png), upscale_bilinear(cmp.diff, co.upscale));
+    write_png(ref_png_path(a.out_png), upscale_bilinear(cmp.ref_image, co.upscale));
+  }
   if (!a.save_frames.empty()) write_frames(a.save_frames, out.frames);
   if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name()));
   if (!a.export_dir.empty()) export_vectors(a.export_dir, scene, out);
@@ -122,8 +125,8 @@ int run_render(const RenderArgs& a) {
               out.totals.visited, out.seconds_vu * 1e3,
               out.seconds_vu > 0 ? out.totals.visited / out.seconds_vu / 1e6 : 0.0, a.out_png.c_str());
   if (a.compare_ref)
-    std::printf("%sdifference x%d -> %s\n", format_ref_comparison(cmp).c_str(), kDiffGain,
-                diff_png_path(a.out_png).c_str());
+    std::printf("%sreference   -> %s\ndifference x%d -> %s\n", format_ref_comparison(cmp).c_str(),
+                ref_png_path(a.out_png).c_str(), kDiffGain, diff_png_path(a.out_png).c_str());
   return 0;
 }
 
