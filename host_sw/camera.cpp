@@ -28,20 +28,32 @@ void check_vec(const char* field, const glm::dvec3& v) {
     throw Error(std::string("camera: ") + field + " " + format_vec(v) + " exceeds 1e6 in magnitude");
 }
 
-// Exact floor and ceiling of a / b for b > 0.
-int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-int64_t ceil_div(int64_t a, int64_t b) { return -floor_div(-a, b); }
+// Exact floor of a / b for b > 0 given inv = 1.0 / b, |a| < 2^40 and b < 2^25:
+// the double quotient a * inv is within 2^-12 of the true one, so its
+// truncation is floor(a / b) - 1 .. floor(a / b) + 2, which three exact integer
+// compares (no branches) correct.
+inline int64_t floor_div(int64_t a, int64_t b, double inv) {
+  int64_t q = int64_t(double(a) * inv);
+  q -= int64_t(q * b > a);
+  q -= int64_t(q * b > a);
+  q += int64_t((q + 1) * b <= a);
+  return q;
+}
+inline int64_t ceil_div(int64_t a, int64_t b, double inv) { return -floor_div(-a, b, inv); }
 
 // Narrows [k0, k1] to the raypoints k whose coordinate e + k*d lies in
 // 0 .. limit-1 (all integers, units of 2^-16). Returns false if none can.
-bool clip_axis(int64_t e, int64_t d, int64_t limit, int64_t& k0, int64_t& k1) {
+// The bounds are the exact integer floors and ceilings of the quotients.
+inline bool clip_axis(int64_t e, int64_t d, int64_t limit, int64_t& k0, int64_t& k1) {
   if (d == 0) return e >= 0 && e < limit;
   if (d > 0) {
-    k0 = std::max(k0, ceil_div(-e, d));
-    k1 = std::min(k1, floor_div(limit - 1 - e, d));
+    const double inv = 1.0 / double(d);
+    k0 = std::max(k0, ceil_div(-e, d, inv));
+    k1 = std::min(k1, floor_div(limit - 1 - e, d, inv));
   } else {
-    k0 = std::max(k0, ceil_div(e - (limit - 1), -d));
-    k1 = std::min(k1, floor_div(e, -d));
+    const double inv = 1.0 / double(-d);
+    k0 = std::max(k0, ceil_div(e - (limit - 1), -d, inv));
+    k1 = std::min(k1, floor_div(e, -d, inv));
   }
   return k0 <= k1;
 }
@@ -182,8 +194,9 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
   double d_near, d_far;
   volume_depth_range(cam.eye, nx, ny, nz, d_near, d_far);
   const double f_max = double(kOne - 1);
+  const double cue_span = std::max(d_far - d_near, 1e-9);
   auto cue = [&](double t) {  // F at distance t from the eye
-    const double u = std::clamp((t - d_near) / std::max(d_far - d_near, 1e-9), 0.0, 1.0);
+    const double u = std::clamp((t - d_near) / cue_span, 0.0, 1.0);
     return std::clamp(f_max * (s.cue_near + (s.cue_far - s.cue_near) * u), 0.0, f_max);
   };
 
@@ -191,13 +204,35 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
   const int64_t ex = to_fixed(cam.eye.x), ey = to_fixed(cam.eye.y), ez = to_fixed(cam.eye.z);
   const int64_t lx = int64_t(nx - 1) << kFracBits, ly = int64_t(ny - 1) << kFracBits,
                 lz = int64_t(nz - 1) << kFracBits;
-  // Rays are independent: set up in parallel, then the hits are kept in issue order.
-  const std::vector<uint32_t> ids = block_order(s.width, s.height, s.block);
-  std::vector<RayParams> all(ids.size());
-  std::vector<uint8_t> hit(ids.size(), 0);
-  parallel_for(ids.size(), s.threads, [&](size_t i) {
-    const uint32_t id = ids[i];
-    const glm::dvec3 dir = pixel_direction(basis, s.width, s.height, int(id % s.width), int(id / s.width));
+  // pixel_direction's terms, per column and per row: the direction of pixel
+  // (x, y) is normalize(column[x] + row[y]), the same operations in the same
+  // order as pixel_direction, so bit for bit the same vector.
+  const int W = s.width, H = s.height;
+  const double aspect = double(W) / H;
+  std::vector<glm::dvec3> column(W), row(H);
+  for (int x = 0; x < W; ++x) {
+    const double sx = ((x + 0.5) / W * 2 - 1) * basis.tan_half_fov * aspect;
+    column[x] = basis.forward + sx * basis.right;
+  }
+  for (int y = 0; y < H; ++y) {
+    const double sy = (1 - (y + 0.5) / H * 2) * basis.tan_half_fov;
+    row[y] = sy * basis.up;
+  }
+  // Rays are independent: set up in parallel, then the hits are kept in issue
+  // order. Pixel coordinates in block_order's order, without dividing ids.
+  std::vector<uint32_t> xy;  // x | y << 16
+  xy.reserve(size_t(W) * H);
+  for (int by = 0; by < H; by += s.block)
+    for (int bx = 0; bx < W; bx += s.block)
+      for (int y = by; y < std::min(H, by + s.block); ++y)
+        for (int x = bx; x < std::min(W, bx + s.block); ++x) xy.push_back(uint32_t(x) | uint32_t(y) << 16);
+  const size_t n = xy.size();
+  std::vector<RayParams> all(n);
+  std::vector<uint8_t> hit(n, 0);
+  parallel_for(n, s.threads, [&](size_t i) {
+    const int px = int(xy[i] & 0xffff), py = int(xy[i] >> 16);
+    const uint32_t id = uint32_t(py) * uint32_t(W) + uint32_t(px);
+    const glm::dvec3 dir = glm::normalize(column[px] + row[py]);
     // Raypoint k sits at eye + k * d, in fixed point, so every ray samples
     // spheres of radius k * step around the eye; the clipping is exact integer
     // arithmetic on exactly the positions the VU will compute.
@@ -205,7 +240,7 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     // The grid's origin, shifted by a fraction of a step per pixel when
     // jittering (an ordered-dither phase that breaks the rings of equal
     // sample phase on surfaces into a fine pattern).
-    const double phase = s.jitter * dither_phase(int(id % s.width), int(id / s.width));
+    const double phase = s.jitter * dither_phase(px, py);
     const int64_t ox = ex + round_to_int(phase * double(dx)), oy = ey + round_to_int(phase * double(dy)),
                   oz = ez + round_to_int(phase * double(dz));
     int64_t k0 = 0, k1 = INT64_MAX / 4;
@@ -236,9 +271,15 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
     r.dF = int32_t(df);
     hit[i] = 1;
   }, 256);
-  out.rays.reserve(ids.size());
-  for (size_t i = 0; i < ids.size(); ++i)
-    if (hit[i]) out.rays.push_back(all[i]);
+  // Compact in place: the hits keep their issue order.
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (hit[i]) {
+      if (kept != i) all[kept] = all[i];
+      ++kept;
+    }
+  all.resize(kept);
+  out.rays = std::move(all);
   return out;
 }
 

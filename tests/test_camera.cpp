@@ -3,10 +3,13 @@
 // skip tables, octants, MDRP and the square-block issue order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <set>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -334,4 +337,187 @@ TEST(Camera, JitterShiftsTheGridByLessThanAStep) {
   }
   EXPECT_GE(phases.size(), 8u) << "the dither uses many phases";
   EXPECT_THROW(setup_rays(cam, 40, 40, 40, [] { RaySettings s; s.jitter = 2; return s; }()), Error);
+}
+
+// --- The division-based ray setup as it was before the exact fast setup, kept
+// here as the reference: setup_rays must return the same rays, field by field.
+namespace {
+
+namespace before {
+
+int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int64_t ceil_div(int64_t a, int64_t b) { return -floor_div(-a, b); }
+
+bool clip_axis(int64_t e, int64_t d, int64_t limit, int64_t& k0, int64_t& k1) {
+  if (d == 0) return e >= 0 && e < limit;
+  if (d > 0) {
+    k0 = std::max(k0, ceil_div(-e, d));
+    k1 = std::min(k1, floor_div(limit - 1 - e, d));
+  } else {
+    k0 = std::max(k0, ceil_div(e - (limit - 1), -d));
+    k1 = std::min(k1, floor_div(e, -d));
+  }
+  return k0 <= k1;
+}
+
+int64_t round_to_int(double v) { return v >= 0 ? int64_t(v + 0.5) : -int64_t(-v + 0.5); }
+int64_t to_fixed(double v) { return round_to_int(v * double(kOne)); }
+
+void skip_table(int32_t dx, int32_t dy, int32_t dz, uint16_t m[kSkipCodes]) {
+  const int64_t dmax = std::max({std::llabs(dx), std::llabs(dy), std::llabs(dz), 1ll});
+  m[0] = 1;
+  for (int s = 1; s < kSkipCodes; ++s) {
+    const int64_t v = int64_t(s) * kOne / dmax;
+    m[s] = uint16_t(std::clamp<int64_t>(v, 1, kMaxRaypoints));
+  }
+}
+
+std::vector<RayParams> setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& s) {
+  double d_near, d_far;
+  volume_depth_range(cam.eye, nx, ny, nz, d_near, d_far);
+  const double f_max = double(kOne - 1);
+  auto cue = [&](double t) {
+    const double u = std::clamp((t - d_near) / std::max(d_far - d_near, 1e-9), 0.0, 1.0);
+    return std::clamp(f_max * (s.cue_near + (s.cue_far - s.cue_near) * u), 0.0, f_max);
+  };
+  const CameraBasis basis = camera_basis(cam);
+  const int64_t ex = to_fixed(cam.eye.x), ey = to_fixed(cam.eye.y), ez = to_fixed(cam.eye.z);
+  const int64_t lx = int64_t(nx - 1) << kFracBits, ly = int64_t(ny - 1) << kFracBits,
+                lz = int64_t(nz - 1) << kFracBits;
+  std::vector<RayParams> out;
+  for (const uint32_t id : block_order(s.width, s.height, s.block)) {
+    const glm::dvec3 dir = pixel_direction(basis, s.width, s.height, int(id % s.width), int(id / s.width));
+    const int64_t dx = to_fixed(dir.x * s.step), dy = to_fixed(dir.y * s.step), dz = to_fixed(dir.z * s.step);
+    const double phase = s.jitter * dither_phase(int(id % s.width), int(id / s.width));
+    const int64_t ox = ex + round_to_int(phase * double(dx)), oy = ey + round_to_int(phase * double(dy)),
+                  oz = ez + round_to_int(phase * double(dz));
+    int64_t k0 = 0, k1 = INT64_MAX / 4;
+    if (!clip_axis(ox, dx, lx, k0, k1) || !clip_axis(oy, dy, ly, k0, k1) || !clip_axis(oz, dz, lz, k0, k1))
+      continue;
+    k1 = std::min(k1, k0 + kMaxRaypoints - 1);
+    RayParams r;
+    r.id = id;
+    r.X = uint32_t(ox + k0 * dx);
+    r.Y = uint32_t(oy + k0 * dy);
+    r.Z = uint32_t(oz + k0 * dz);
+    r.dX = int32_t(dx);
+    r.dY = int32_t(dy);
+    r.dZ = int32_t(dz);
+    r.N = uint16_t(k1 - k0 + 1);
+    r.octant = octant_of(r.dX, r.dY, r.dZ);
+    skip_table(r.dX, r.dY, r.dZ, r.m);
+    const double len = glm::length(glm::dvec3(dx, dy, dz)) / kOne;
+    const int64_t f0 = round_to_int(cue((double(k0) + phase) * len));
+    const int64_t last = r.N - 1;
+    int64_t df = last ? round_to_int((cue((double(k1) + phase) * len) - double(f0)) / double(last)) : 0;
+    while (f0 + last * df < 0) ++df;
+    while (f0 + last * df > int64_t(f_max)) --df;
+    r.F0 = uint32_t(f0);
+    r.dF = int32_t(df);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace before
+
+::testing::AssertionResult same_rays(const std::vector<RayParams>& got, const std::vector<RayParams>& want) {
+  if (got.size() != want.size())
+    return ::testing::AssertionFailure() << got.size() << " rays, the reference has " << want.size();
+  for (size_t i = 0; i < got.size(); ++i) {
+    const RayParams &a = got[i], &b = want[i];
+    bool same = a.id == b.id && a.X == b.X && a.Y == b.Y && a.Z == b.Z && a.dX == b.dX && a.dY == b.dY &&
+                a.dZ == b.dZ && a.F0 == b.F0 && a.dF == b.dF && a.N == b.N && a.octant == b.octant;
+    for (int s = 0; s < kSkipCodes; ++s) same = same && a.m[s] == b.m[s];
+    if (!same)
+      return ::testing::AssertionFailure()
+             << "ray " << i << " (id " << a.id << " vs " << b.id << "): X " << a.X << "/" << b.X << " Y " << a.Y
+             << "/" << b.Y << " Z " << a.Z << "/" << b.Z << " d " << a.dX << "," << a.dY << "," << a.dZ << "/"
+             << b.dX << "," << b.dY << "," << b.dZ << " F0 " << a.F0 << "/" << b.F0 << " dF " << a.dF << "/"
+             << b.dF << " N " << a.N << "/" << b.N;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace
+
+TEST(Camera, SkipTableMatchesTheDivisionForEveryIncrement) {
+  // Every |d| a 24-bit signed increment can have, on each axis being the largest.
+  uint16_t got[kSkipCodes], want[kSkipCodes];
+  for (int32_t d = 0; d <= (1 << 23); ++d) {
+    const int32_t a = d, b = d / 3, c = -(d / 2);
+    skip_table(a, b, c, got);
+    before::skip_table(a, b, c, want);
+    for (int s = 0; s < kSkipCodes; ++s) ASSERT_EQ(got[s], want[s]) << "d " << d << " code " << s;
+  }
+  skip_table(-(1 << 23), 5, 5, got);
+  before::skip_table(-(1 << 23), 5, 5, want);
+  for (int s = 0; s < kSkipCodes; ++s) EXPECT_EQ(got[s], want[s]);
+}
+
+TEST(Camera, FastSetupMatchesTheDivisionSetupFieldByField) {
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int dims[][3] = {{181, 217, 181}, {27, 22, 19}, {3, 3, 3}, {256, 256, 256}, {4, 40, 7}, {3, 200, 5}};
+  int frames = 0;
+  size_t rays = 0;
+  for (const auto& d : dims) {
+    for (int trial = 0; trial < 24; ++trial) {
+      Camera cam;
+      const glm::dvec3 c{(d[0] - 1) / 2.0, (d[1] - 1) / 2.0, (d[2] - 1) / 2.0};
+      // Walk-throughs, nearby, far and very far eyes (|eye| up to 1e6).
+      const double scale[] = {0.5, 0.5, 0.5, 0.5, 3.0, 3.0, 3.0, 3.0, 30.0, 300.0, 3000.0, 1e5};
+      const double r = glm::length(c) * scale[trial % 12];
+      cam.eye = c + glm::dvec3(u(rng), u(rng), u(rng)) * std::min(r, 9e5 / 1.8);
+      cam.target = c + glm::dvec3(u(rng), u(rng), u(rng)) * (trial % 12 < 4 ? r : 0.3 * glm::length(c));
+      cam.up = {u(rng), u(rng), u(rng)};
+      cam.fov_deg = trial % 12 >= 9 ? 0.05 + (u(rng) + 1) : 20 + 60 * (u(rng) + 1) / 2;
+      if (trial == 23) cam = default_camera(d[0], d[1], d[2]);
+      try {
+        validate_camera(cam);
+      } catch (const Error&) {
+        continue;
+      }
+      RaySettings s;
+      s.width = 17 + 3 * trial;
+      s.height = 13 + 2 * trial;
+      s.block = 1 + trial % 9;
+      const double steps[] = {0.95, 0.37, 2.5, 1.0 / 256, 16.0, 1.0};
+      s.step = steps[trial % 6];
+      s.cue_near = trial % 5 == 0 ? 0.2 : 1.0;
+      s.cue_far = trial % 2 ? 0.0 : 0.5;
+      s.jitter = trial % 4 < 2 ? 0.0 : (trial % 4 == 2 ? 1.0 : 0.3);
+      s.threads = 1 + trial % 3;
+      const FrameRays fr = setup_rays(cam, d[0], d[1], d[2], s);
+      ASSERT_TRUE(same_rays(fr.rays, before::setup_rays(cam, d[0], d[1], d[2], s)))
+          << "volume " << d[0] << "x" << d[1] << "x" << d[2] << " trial " << trial << " eye "
+          << format_vec(cam.eye);
+      rays += fr.rays.size();
+      ++frames;
+    }
+  }
+  EXPECT_GT(frames, 100);
+  EXPECT_GT(rays, 50000u);
+}
+
+TEST(Camera, FastSetupMatchesOnCh2SizedFrames) {
+  // The benchmark's frame (256x256 rays on a 181x217x181 volume) and walk-throughs.
+  const Camera front = default_camera(181, 217, 181);
+  Camera inside;
+  inside.eye = {90.3, 120.7, 88.1};
+  inside.target = {40, 10, 100};
+  inside.up = {0.1, 0.2, 1};
+  inside.fov_deg = 80;
+  Camera corner;
+  corner.eye = {-0.4, 216.5, 180.9};
+  corner.target = {180, 0, 0};
+  corner.up = {0, 0, 1};
+  for (const Camera& cam : {front, inside, corner})
+    for (double jitter : {0.0, 1.0}) {
+      RaySettings s;
+      s.jitter = jitter;
+      s.threads = 2;
+      const FrameRays fr = setup_rays(cam, 181, 217, 181, s);
+      EXPECT_TRUE(same_rays(fr.rays, before::setup_rays(cam, 181, 217, 181, s))) << format_vec(cam.eye);
+    }
 }
