@@ -41,6 +41,15 @@ ShadedScene nested_balls(int n, double c, double r_in, uint8_t v_in, double r_ou
   return s;
 }
 
+// A slab 10 <= z <= 20 of intensity 200 across the whole volume.
+ShadedScene slab_scene(int n) {
+  ShadedScene s = empty_scene(n);
+  for (int z = 10; z <= 20; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) s.intensity(x, y, z) = 200;
+  return s;
+}
+
 // A ray along +z from (x, y, z0) with `n` raypoints of `step`, depth cue F0, dF.
 RayParams z_ray(double x, double y, double z0, double step, int n, uint32_t f0 = 0x8000, int32_t df = 0) {
   RayParams r;
@@ -111,10 +120,7 @@ TEST(Ref, TranslucentSlabWithExactDepthCueing) {
   // interpolant is 200 * (z - 9) on [9, 10], 200 on [10, 20], 200 * (21 - z) on
   // [20, 21]. With a linear depth cue the sum is known sample by sample.
   const int n = 32;
-  ShadedScene s = empty_scene(n);
-  for (int z = 10; z <= 20; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) s.intensity(x, y, z) = 200;
+  const ShadedScene s = slab_scene(n);
   FrameParams f;
   f.threshold = 0;
   for (auto& m : f.materials) m = kTranslucent;
@@ -142,10 +148,7 @@ TEST(Ref, TranslucentSlabWithExactDepthCueing) {
 
 TEST(Ref, ThresholdLandingRunAndDiscard) {
   const int n = 32;
-  ShadedScene s = empty_scene(n);
-  for (int z = 10; z <= 20; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) s.intensity(x, y, z) = 200;
+  const ShadedScene s = slab_scene(n);
   FrameParams f;
   f.threshold = 100;
   f.landing_run = 3;
@@ -212,10 +215,7 @@ TEST(Ref, OptionsPutGoldensQuantisationBack) {
   // The slab of TranslucentSlabWithExactDepthCueing, with the depth cue seen in
   // 8 bits and the offsets snapped to their 4-bit interval centres.
   const int n = 32;
-  ShadedScene s = empty_scene(n);
-  for (int z = 10; z <= 20; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) s.intensity(x, y, z) = 200;
+  const ShadedScene s = slab_scene(n);
   FrameParams f;
   for (auto& m : f.materials) m = kTranslucent;
   const RayParams ray = z_ray(7, 9, 0.4, 0.95, 30, 0xFF00, -0x0530);
