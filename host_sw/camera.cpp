@@ -5,6 +5,11 @@
 #include <cstdio>
 #include <numbers>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define RBCVR_SETUP_AVX512 1
+#endif
+
 #include <glm/geometric.hpp>
 
 #include "error.hpp"
@@ -41,28 +46,209 @@ inline int64_t floor_div(int64_t a, int64_t b, double inv) {
 }
 inline int64_t ceil_div(int64_t a, int64_t b, double inv) { return -floor_div(-a, b, inv); }
 
+// Round half away from zero, like llround, but inline (llround is a libm
+// call, and the host does seven of them per ray).
+int64_t round_to_int(double v) { return v >= 0 ? int64_t(v + 0.5) : -int64_t(-v + 0.5); }
+
+int64_t to_fixed(double v) { return round_to_int(v * double(kOne)); }
+
 // Narrows [k0, k1] to the raypoints k whose coordinate e + k*d lies in
-// 0 .. limit-1 (all integers, units of 2^-16). Returns false if none can.
-// The bounds are the exact integer floors and ceilings of the quotients.
-inline bool clip_axis(int64_t e, int64_t d, int64_t limit, int64_t& k0, int64_t& k1) {
+// 0 .. limit-1 (all integers, units of 2^-16), given inv = 1.0 / |d|. Returns
+// false if none can. The bounds are the exact integer floors and ceilings of
+// the quotients.
+inline bool clip_axis_inv(int64_t e, int64_t d, double inv, int64_t limit, int64_t& k0, int64_t& k1) {
   if (d == 0) return e >= 0 && e < limit;
   if (d > 0) {
-    const double inv = 1.0 / double(d);
     k0 = std::max(k0, ceil_div(-e, d, inv));
     k1 = std::min(k1, floor_div(limit - 1 - e, d, inv));
   } else {
-    const double inv = 1.0 / double(-d);
     k0 = std::max(k0, ceil_div(e - (limit - 1), -d, inv));
     k1 = std::min(k1, floor_div(e, -d, inv));
   }
   return k0 <= k1;
 }
 
-// Round half away from zero, like llround, but inline (llround is a libm
-// call, and the host does seven of them per ray).
-int64_t round_to_int(double v) { return v >= 0 ? int64_t(v + 0.5) : -int64_t(-v + 0.5); }
+#ifdef RBCVR_SETUP_AVX512
+// Eight rays per AVX-512 register. Every operation is an IEEE double add,
+// multiply, divide or square root with explicit round-to-nearest (the _round
+// intrinsics are builtins the compiler cannot contract into FMAs), in the
+// scalar code's order, so each lane gives the scalar code's bits.
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq")
+constexpr int kRn = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+// (The all-lanes mask forms: GCC 12's unmasked ones warn on an undefined source.)
+inline __m512d vadd(__m512d a, __m512d b) { return _mm512_mask_add_round_pd(a, 0xff, a, b, kRn); }
+inline __m512d vsub(__m512d a, __m512d b) { return _mm512_mask_sub_round_pd(a, 0xff, a, b, kRn); }
+inline __m512d vmul(__m512d a, __m512d b) { return _mm512_mask_mul_round_pd(a, 0xff, a, b, kRn); }
+inline __m512d vdiv(__m512d a, __m512d b) { return _mm512_mask_div_round_pd(a, 0xff, a, b, kRn); }
+inline __m512d vsqrt(__m512d a) { return _mm512_mask_sqrt_round_pd(a, 0xff, a, kRn); }
+// round_to_int per lane: v >= 0 ? int64(v + 0.5) : -int64(-v + 0.5).
+inline __m512i vround(__m512d v) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __mmask8 neg = ~_mm512_cmp_pd_mask(v, zero, _CMP_GE_OQ);
+  const __m512d a = _mm512_mask_sub_pd(v, neg, zero, v);  // -v where negative
+  const __m512i t = _mm512_cvttpd_epi64(vadd(a, _mm512_set1_pd(0.5)));
+  return _mm512_mask_sub_epi64(t, neg, _mm512_setzero_si512(), t);
+}
+// std::clamp(v, lo, hi): v < lo ? lo : (hi < v ? hi : v).
+inline __m512d vclamp(__m512d v, __m512d lo, __m512d hi) {
+  __m512d r = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(v, lo, _CMP_LT_OQ), v, lo);
+  return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(hi, v, _CMP_LT_OQ), r, hi);
+}
+#pragma GCC pop_options
+#endif
 
-int64_t to_fixed(double v) { return round_to_int(v * double(kOne)); }
+// What a ray's setup reads: the frame-wide constants of setup_rays.
+struct SetupCtx {
+  const double *cx, *cy, *cz, *rx, *ry, *rz;  // column[x] and row[y], per component
+  const uint32_t* xy;
+  size_t n;
+  RayParams* all;
+  uint8_t* hit;
+  uint32_t W;
+  int64_t ex, ey, ez, lx, ly, lz;
+  double step, d_near, cue_span, f_max, cue_near, cue_far;
+  double phase[16];  // jitter * dither_phase(x, y), at (y & 3) * 4 + (x & 3)
+};
+
+// The integer part of a ray's setup once its increments, origin and the
+// reciprocals 1 / |d| are known: clip, fill r, the skip table. Returns false
+// for a ray that misses.
+inline bool clip_and_fill(const SetupCtx& c, uint32_t id, const int64_t d[3], const int64_t o[3],
+                          const double inv[3], RayParams& r, int64_t& k0, int64_t& k1) {
+  k0 = 0;
+  k1 = INT64_MAX / 4;
+  if (!clip_axis_inv(o[0], d[0], inv[0], c.lx, k0, k1) || !clip_axis_inv(o[1], d[1], inv[1], c.ly, k0, k1) ||
+      !clip_axis_inv(o[2], d[2], inv[2], c.lz, k0, k1))
+    return false;
+  k1 = std::min(k1, k0 + kMaxRaypoints - 1);
+  r.id = id;
+  r.X = uint32_t(o[0] + k0 * d[0]);
+  r.Y = uint32_t(o[1] + k0 * d[1]);
+  r.Z = uint32_t(o[2] + k0 * d[2]);
+  r.dX = int32_t(d[0]);
+  r.dY = int32_t(d[1]);
+  r.dZ = int32_t(d[2]);
+  r.N = uint16_t(k1 - k0 + 1);
+  r.octant = octant_of(r.dX, r.dY, r.dZ);
+  return true;
+}
+
+// F0 and dF from the rounded first F and the unrounded dF quotient.
+inline void finish_cue(const SetupCtx& c, RayParams& r, int64_t f0, int64_t df) {
+  const int64_t last = r.N - 1;
+  if (!last) df = 0;
+  while (f0 + last * df < 0) ++df;
+  while (f0 + last * df > int64_t(c.f_max)) --df;
+  r.F0 = uint32_t(f0);
+  r.dF = int32_t(df);
+}
+
+#ifdef RBCVR_SETUP_AVX512
+bool have_avx512_setup() {
+  static const bool ok = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  return ok;
+}
+
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq")
+inline __m512d vcue(const SetupCtx& c, __m512d t) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d u = vclamp(vdiv(vsub(t, _mm512_set1_pd(c.d_near)), _mm512_set1_pd(c.cue_span)), zero,
+                           _mm512_set1_pd(1.0));
+  const __m512d v = vmul(_mm512_set1_pd(c.f_max),
+                         vadd(_mm512_set1_pd(c.cue_near), vmul(_mm512_set1_pd(c.cue_far - c.cue_near), u)));
+  return vclamp(v, zero, _mm512_set1_pd(c.f_max));
+}
+
+inline __m512i iabs(__m512i a) { return _mm512_mask_abs_epi64(a, 0xff, a); }
+inline __m512i imax(__m512i a, __m512i b) { return _mm512_mask_max_epi64(a, 0xff, a, b); }
+inline __m512i imin(__m512i a, __m512i b) { return _mm512_mask_min_epi64(a, 0xff, a, b); }
+// skip_table for eight rays: the same operations per lane.
+inline void vskip_table(__m512i dx, __m512i dy, __m512i dz, int64_t m[kSkipCodes][8]) {
+  const __m512i one = _mm512_set1_epi64(1);
+  const __m512i dmax = imax(imax(iabs(dx), iabs(dy)),
+                                        imax(iabs(dz), one));
+  const __m512d inv = vdiv(_mm512_set1_pd(1.0), _mm512_cvtepi64_pd(dmax));
+  for (int s = 1; s < kSkipCodes; ++s) {
+    const __m512i a = _mm512_set1_epi64(int64_t(s) * kOne);
+    __m512i v = _mm512_cvttpd_epi64(vmul(_mm512_set1_pd(double(int64_t(s) * kOne)), inv));
+    v = _mm512_mask_sub_epi64(v, _mm512_cmpgt_epi64_mask(_mm512_mullo_epi64(v, dmax), a), v, one);
+    v = _mm512_mask_add_epi64(v, _mm512_cmple_epi64_mask(_mm512_mullo_epi64(_mm512_add_epi64(v, one), dmax), a), v,
+                              one);
+    v = imin(imax(v, one), _mm512_set1_epi64(kMaxRaypoints));
+    _mm512_store_si512(m[s], v);
+  }
+}
+
+// Rays 8g .. 8g+7 (lanes past n repeat the last ray and are dropped).
+void setup_group_avx512(const SetupCtx& c, size_t g) {
+  const size_t i0 = g * 8;
+  const int lanes = int(std::min<size_t>(8, c.n - i0));
+  alignas(64) double cx[8], cy[8], cz[8], rx[8], ry[8], rz[8], ph[8];
+  for (int l = 0; l < 8; ++l) {
+    const uint32_t p = c.xy[i0 + size_t(std::min(l, lanes - 1))];
+    const uint32_t px = p & 0xffff, py = p >> 16;
+    cx[l] = c.cx[px], cy[l] = c.cy[px], cz[l] = c.cz[px];
+    rx[l] = c.rx[py], ry[l] = c.ry[py], rz[l] = c.rz[py];
+    ph[l] = c.phase[(py & 3) * 4 + (px & 3)];
+  }
+  // dir = normalize(column + row) = v * (1 / sqrt((v.x*v.x + v.y*v.y) + v.z*v.z)).
+  const __m512d vx = vadd(_mm512_load_pd(cx), _mm512_load_pd(rx));
+  const __m512d vy = vadd(_mm512_load_pd(cy), _mm512_load_pd(ry));
+  const __m512d vz = vadd(_mm512_load_pd(cz), _mm512_load_pd(rz));
+  const __m512d one = _mm512_set1_pd(1.0), fixed = _mm512_set1_pd(double(kOne)), step = _mm512_set1_pd(c.step);
+  const __m512d inv = vdiv(one, vsqrt(vadd(vadd(vmul(vx, vx), vmul(vy, vy)), vmul(vz, vz))));
+  const __m512i dxi = vround(vmul(vmul(vmul(vx, inv), step), fixed));
+  const __m512i dyi = vround(vmul(vmul(vmul(vy, inv), step), fixed));
+  const __m512i dzi = vround(vmul(vmul(vmul(vz, inv), step), fixed));
+  const __m512d ddx = _mm512_cvtepi64_pd(dxi), ddy = _mm512_cvtepi64_pd(dyi), ddz = _mm512_cvtepi64_pd(dzi);
+  const __m512d phase = _mm512_load_pd(ph);
+  alignas(64) int64_t d[3][8], o[3][8];
+  alignas(64) double iv[3][8];
+  _mm512_store_si512(d[0], dxi);
+  _mm512_store_si512(d[1], dyi);
+  _mm512_store_si512(d[2], dzi);
+  _mm512_store_si512(o[0], _mm512_add_epi64(_mm512_set1_epi64(c.ex), vround(vmul(phase, ddx))));
+  _mm512_store_si512(o[1], _mm512_add_epi64(_mm512_set1_epi64(c.ey), vround(vmul(phase, ddy))));
+  _mm512_store_si512(o[2], _mm512_add_epi64(_mm512_set1_epi64(c.ez), vround(vmul(phase, ddz))));
+  _mm512_store_pd(iv[0], vdiv(one, _mm512_abs_pd(ddx)));  // 1 / |d|; inf where d = 0 (unused)
+  _mm512_store_pd(iv[1], vdiv(one, _mm512_abs_pd(ddy)));
+  _mm512_store_pd(iv[2], vdiv(one, _mm512_abs_pd(ddz)));
+  const __m512d len = vdiv(vsqrt(vadd(vadd(vmul(ddx, ddx), vmul(ddy, ddy)), vmul(ddz, ddz))), fixed);
+  alignas(64) int64_t m[kSkipCodes][8];
+  vskip_table(dxi, dyi, dzi, m);
+
+  alignas(64) double k0d[8] = {}, k1d[8] = {}, lastd[8];
+  bool ok[8] = {};
+  for (int l = 0; l < lanes; ++l) {
+    const uint32_t p = c.xy[i0 + size_t(l)];
+    const int64_t dl[3] = {d[0][l], d[1][l], d[2][l]}, ol[3] = {o[0][l], o[1][l], o[2][l]};
+    const double il[3] = {iv[0][l], iv[1][l], iv[2][l]};
+    int64_t k0, k1;
+    ok[l] = clip_and_fill(c, (p >> 16) * c.W + (p & 0xffff), dl, ol, il, c.all[i0 + size_t(l)], k0, k1);
+    if (!ok[l]) continue;
+    k0d[l] = double(k0), k1d[l] = double(k1);
+    RayParams& r = c.all[i0 + size_t(l)];
+    r.m[0] = 1;
+    for (int s = 1; s < kSkipCodes; ++s) r.m[s] = uint16_t(m[s][l]);
+  }
+  for (int l = 0; l < 8; ++l) lastd[l] = ok[l] ? double(c.all[i0 + size_t(l)].N - 1) : 1.0;
+  // Depth cue: f0 = round(cue((k0 + phase) * len)), dF = round((cue((k1 + phase) * len) - f0) / last).
+  const __m512i f0 = vround(vcue(c, vmul(vadd(_mm512_load_pd(k0d), phase), len)));
+  const __m512d c1 = vcue(c, vmul(vadd(_mm512_load_pd(k1d), phase), len));
+  const __m512i df = vround(vdiv(vsub(c1, _mm512_cvtepi64_pd(f0)), _mm512_load_pd(lastd)));
+  alignas(64) int64_t f0s[8], dfs[8];
+  _mm512_store_si512(f0s, f0);
+  _mm512_store_si512(dfs, df);
+  for (int l = 0; l < lanes; ++l)
+    if (ok[l]) {
+      finish_cue(c, c.all[i0 + size_t(l)], f0s[l], dfs[l]);
+      c.hit[i0 + size_t(l)] = 1;
+    }
+}
+#pragma GCC pop_options
+#endif
 
 }  // namespace
 
@@ -181,7 +367,8 @@ bool ray_inside(const RayParams& r, int nx, int ny, int nz) {
          f_last < int64_t(kOne);
 }
 
-FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& s) {
+// setup_rays with the vector path allowed or not (tests compare the two).
+FrameRays setup_rays_path(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, bool vector) {
   validate_camera(cam);
   validate_settings(s);
   check_dimensions(nx, ny, nz, "rays");
@@ -229,48 +416,53 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
   const size_t n = xy.size();
   std::vector<RayParams> all(n);
   std::vector<uint8_t> hit(n, 0);
-  parallel_for(n, s.threads, [&](size_t i) {
-    const int px = int(xy[i] & 0xffff), py = int(xy[i] >> 16);
-    const uint32_t id = uint32_t(py) * uint32_t(W) + uint32_t(px);
-    const glm::dvec3 dir = glm::normalize(column[px] + row[py]);
-    // Raypoint k sits at eye + k * d, in fixed point, so every ray samples
-    // spheres of radius k * step around the eye; the clipping is exact integer
-    // arithmetic on exactly the positions the VU will compute.
-    const int64_t dx = to_fixed(dir.x * s.step), dy = to_fixed(dir.y * s.step), dz = to_fixed(dir.z * s.step);
-    // The grid's origin, shifted by a fraction of a step per pixel when
-    // jittering (an ordered-dither phase that breaks the rings of equal
-    // sample phase on surfaces into a fine pattern).
-    const double phase = s.jitter * dither_phase(px, py);
-    const int64_t ox = ex + round_to_int(phase * double(dx)), oy = ey + round_to_int(phase * double(dy)),
-                  oz = ez + round_to_int(phase * double(dz));
-    int64_t k0 = 0, k1 = INT64_MAX / 4;
-    if (!clip_axis(ox, dx, lx, k0, k1) || !clip_axis(oy, dy, ly, k0, k1) || !clip_axis(oz, dz, lz, k0, k1))
-      return;
-    // A ray longer than the 12-bit counter loses its far end.
-    k1 = std::min(k1, k0 + kMaxRaypoints - 1);
-    RayParams& r = all[i];
-    r.id = id;
-    r.X = uint32_t(ox + k0 * dx);
-    r.Y = uint32_t(oy + k0 * dy);
-    r.Z = uint32_t(oz + k0 * dz);
-    r.dX = int32_t(dx);
-    r.dY = int32_t(dy);
-    r.dZ = int32_t(dz);
-    r.N = uint16_t(k1 - k0 + 1);
-    r.octant = octant_of(r.dX, r.dY, r.dZ);
-    skip_table(r.dX, r.dY, r.dZ, r.m);
-    // Depth cue: linear along the ray, so one increment; rounding is corrected
-    // so that the last raypoint's F stays in 0..65535.
-    const double len = glm::length(glm::dvec3(dx, dy, dz)) / kOne;  // actual step
-    const int64_t f0 = round_to_int(cue((double(k0) + phase) * len));
-    const int64_t last = r.N - 1;
-    int64_t df = last ? round_to_int((cue((double(k1) + phase) * len) - double(f0)) / double(last)) : 0;
-    while (f0 + last * df < 0) ++df;
-    while (f0 + last * df > int64_t(f_max)) --df;
-    r.F0 = uint32_t(f0);
-    r.dF = int32_t(df);
-    hit[i] = 1;
-  }, 256);
+  std::vector<double> comp(3 * size_t(W + H));  // column[x].x, .y, .z, then row[y].x, .y, .z
+  double* const cc = comp.data();
+  double* const rc = cc + 3 * size_t(W);
+  for (int x = 0; x < W; ++x) cc[x] = column[x].x, cc[W + x] = column[x].y, cc[2 * W + x] = column[x].z;
+  for (int y = 0; y < H; ++y) rc[y] = row[y].x, rc[H + y] = row[y].y, rc[2 * H + y] = row[y].z;
+  SetupCtx c{cc,  cc + W, cc + 2 * W, rc, rc + H, rc + 2 * H, xy.data(), n,          all.data(),
+             hit.data(), uint32_t(W), ex, ey, ez, lx, ly, lz, s.step, d_near, cue_span, f_max,
+             s.cue_near, s.cue_far, {}};
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) c.phase[y * 4 + x] = s.jitter * dither_phase(x, y);
+#ifdef RBCVR_SETUP_AVX512
+  if (vector && have_avx512_setup()) {
+    parallel_for((n + 7) / 8, s.threads, [&](size_t g) { setup_group_avx512(c, g); }, 32);
+  } else
+#endif
+  {
+    (void)vector;
+    parallel_for(n, s.threads, [&](size_t i) {
+      const int px = int(xy[i] & 0xffff), py = int(xy[i] >> 16);
+      const uint32_t id = uint32_t(py) * uint32_t(W) + uint32_t(px);
+      const glm::dvec3 dir = glm::normalize(column[px] + row[py]);
+      // Raypoint k sits at eye + k * d, in fixed point, so every ray samples
+      // spheres of radius k * step around the eye; the clipping is exact integer
+      // arithmetic on exactly the positions the VU will compute.
+      const int64_t d[3] = {to_fixed(dir.x * s.step), to_fixed(dir.y * s.step), to_fixed(dir.z * s.step)};
+      // The grid's origin, shifted by a fraction of a step per pixel when
+      // jittering (an ordered-dither phase that breaks the rings of equal
+      // sample phase on surfaces into a fine pattern).
+      const double phase = c.phase[(py & 3) * 4 + (px & 3)];
+      const int64_t o[3] = {ex + round_to_int(phase * double(d[0])), ey + round_to_int(phase * double(d[1])),
+                            ez + round_to_int(phase * double(d[2]))};
+      const double inv[3] = {1.0 / double(std::abs(d[0])), 1.0 / double(std::abs(d[1])),
+                             1.0 / double(std::abs(d[2]))};
+      int64_t k0, k1;
+      RayParams& r = all[i];
+      if (!clip_and_fill(c, id, d, o, inv, r, k0, k1)) return;
+      skip_table(r.dX, r.dY, r.dZ, r.m);
+      // Depth cue: linear along the ray, so one increment; rounding is corrected
+      // so that the last raypoint's F stays in 0..65535.
+      const double len = glm::length(glm::dvec3(d[0], d[1], d[2])) / kOne;  // actual step
+      const int64_t f0 = round_to_int(cue((double(k0) + phase) * len));
+      const int64_t last = r.N - 1;
+      const int64_t df = last ? round_to_int((cue((double(k1) + phase) * len) - double(f0)) / double(last)) : 0;
+      finish_cue(c, r, f0, df);
+      hit[i] = 1;
+    }, 256);
+  }
   // Compact in place: the hits keep their issue order.
   size_t kept = 0;
   for (size_t i = 0; i < n; ++i)
@@ -281,6 +473,10 @@ FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySetting
   all.resize(kept);
   out.rays = std::move(all);
   return out;
+}
+
+FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& s) {
+  return setup_rays_path(cam, nx, ny, nz, s, true);
 }
 
 }  // namespace rbcvr

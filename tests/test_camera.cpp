@@ -521,3 +521,53 @@ TEST(Camera, FastSetupMatchesOnCh2SizedFrames) {
       EXPECT_TRUE(same_rays(fr.rays, before::setup_rays(cam, 181, 217, 181, s))) << format_vec(cam.eye);
     }
 }
+
+namespace rbcvr {
+// camera.cpp: setup_rays with the AVX-512 path allowed (where the CPU has it) or not.
+FrameRays setup_rays_path(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, bool vector);
+}  // namespace rbcvr
+
+TEST(Camera, VectorSetupMatchesTheScalarSetup) {
+  // The 8-lane setup against the one-ray-at-a-time one, every field of every
+  // ray, on many cameras, sizes that leave partial groups, steps and jitters.
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int dims[][3] = {{181, 217, 181}, {27, 22, 19}, {3, 3, 3}, {256, 256, 256}, {5, 90, 7}};
+  int frames = 0;
+  size_t rays = 0;
+  for (const auto& d : dims)
+    for (int trial = 0; trial < 40; ++trial) {
+      const glm::dvec3 c{(d[0] - 1) / 2.0, (d[1] - 1) / 2.0, (d[2] - 1) / 2.0};
+      const double scale[] = {0.4, 0.8, 2.0, 5.0, 50.0, 4000.0, 2e5, 1.2};
+      const double r = glm::length(c) * scale[trial % 8];
+      Camera cam;
+      cam.eye = c + glm::dvec3(u(rng), u(rng), u(rng)) * std::min(r, 5e5);
+      cam.target = c + glm::dvec3(u(rng), u(rng), u(rng)) * (trial % 8 < 2 ? r : 0.2 * glm::length(c));
+      cam.up = {u(rng), u(rng), u(rng)};
+      cam.fov_deg = trial % 8 >= 5 ? 0.02 + (u(rng) + 1) : 10 + 150 * (u(rng) + 1) / 2;
+      if (trial == 39) cam = default_camera(d[0], d[1], d[2]);
+      try {
+        validate_camera(cam);
+      } catch (const Error&) {
+        continue;
+      }
+      RaySettings s;
+      s.width = 1 + 7 * trial;
+      s.height = 1 + 5 * trial + trial % 3;
+      s.block = 1 + trial % 11;
+      const double steps[] = {0.95, 0.5, 3.7, 1.0 / 256, 16.0, 1.0, 0.013};
+      s.step = steps[trial % 7];
+      s.cue_near = trial % 3 == 0 ? 0.0 : 0.9;
+      s.cue_far = trial % 2 ? 1.0 : 0.1;
+      s.jitter = trial % 5 == 0 ? 0.0 : (trial % 5 == 1 ? 1.0 : 0.7);
+      s.threads = 1 + trial % 3;
+      const FrameRays v = setup_rays_path(cam, d[0], d[1], d[2], s, true);
+      const FrameRays sc = setup_rays_path(cam, d[0], d[1], d[2], s, false);
+      ASSERT_TRUE(same_rays(v.rays, sc.rays)) << "volume " << d[0] << "x" << d[1] << "x" << d[2] << " trial "
+                                               << trial << " eye " << format_vec(cam.eye);
+      rays += v.rays.size();
+      ++frames;
+    }
+  EXPECT_GT(frames, 150);
+  EXPECT_GT(rays, 200000u);
+}
