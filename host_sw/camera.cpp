@@ -181,6 +181,32 @@ inline void vskip_table(__m512i dx, __m512i dy, __m512i dz, int64_t m[kSkipCodes
   }
 }
 
+// floor_div per lane (the same compares); lanes with b = 0 give garbage.
+inline __m512i vfloor_div(__m512i a, __m512i b, __m512d inv) {
+  const __m512i one = _mm512_set1_epi64(1);
+  __m512i q = _mm512_cvttpd_epi64(vmul(_mm512_cvtepi64_pd(a), inv));
+  q = _mm512_mask_sub_epi64(q, _mm512_cmpgt_epi64_mask(_mm512_mullo_epi64(q, b), a), q, one);
+  q = _mm512_mask_sub_epi64(q, _mm512_cmpgt_epi64_mask(_mm512_mullo_epi64(q, b), a), q, one);
+  return _mm512_mask_add_epi64(q, _mm512_cmple_epi64_mask(_mm512_mullo_epi64(_mm512_add_epi64(q, one), b), a), q,
+                               one);
+}
+
+// clip_axis_inv per lane: narrows k0, k1 and returns the lanes that can still hit
+// on this axis (d = 0: e inside). For d > 0 the bounds are -floor(e / d) and
+// floor((limit-1-e) / d), for d < 0 -floor((limit-1-e) / -d) and floor(e / -d).
+inline __mmask8 vclip_axis(__m512i e, __m512i d, __m512d inv, int64_t limit, __m512i& k0, __m512i& k1) {
+  const __m512i zero = _mm512_setzero_si512(), lim = _mm512_set1_epi64(limit);
+  const __m512i ad = iabs(d);
+  const __m512i fe = vfloor_div(e, ad, inv), fb = vfloor_div(_mm512_sub_epi64(_mm512_set1_epi64(limit - 1), e), ad, inv);
+  const __mmask8 pos = _mm512_cmpgt_epi64_mask(d, zero), nz = _mm512_cmpneq_epi64_mask(d, zero);
+  const __m512i lo = _mm512_sub_epi64(zero, _mm512_mask_blend_epi64(pos, fb, fe));
+  const __m512i hi = _mm512_mask_blend_epi64(pos, fe, fb);
+  k0 = _mm512_mask_max_epi64(k0, nz, k0, lo);
+  k1 = _mm512_mask_min_epi64(k1, nz, k1, hi);
+  const __mmask8 inside = _mm512_cmpge_epi64_mask(e, zero) & _mm512_cmplt_epi64_mask(e, lim);
+  return __mmask8(nz | inside);
+}
+
 // Rays 8g .. 8g+7 (lanes past n repeat the last ray and are dropped).
 void setup_group_avx512(const SetupCtx& c, size_t g) {
   const size_t i0 = g * 8;
@@ -204,40 +230,59 @@ void setup_group_avx512(const SetupCtx& c, size_t g) {
   const __m512i dzi = vround(vmul(vmul(vmul(vz, inv), step), fixed));
   const __m512d ddx = _mm512_cvtepi64_pd(dxi), ddy = _mm512_cvtepi64_pd(dyi), ddz = _mm512_cvtepi64_pd(dzi);
   const __m512d phase = _mm512_load_pd(ph);
-  alignas(64) int64_t d[3][8], o[3][8];
-  alignas(64) double iv[3][8];
+  const __m512i ox = _mm512_add_epi64(_mm512_set1_epi64(c.ex), vround(vmul(phase, ddx)));
+  const __m512i oy = _mm512_add_epi64(_mm512_set1_epi64(c.ey), vround(vmul(phase, ddy)));
+  const __m512i oz = _mm512_add_epi64(_mm512_set1_epi64(c.ez), vround(vmul(phase, ddz)));
+  // Clip on the three axes with 1 / |d| (inf where d = 0: unused there).
+  __m512i k0 = _mm512_setzero_si512(), k1 = _mm512_set1_epi64(INT64_MAX / 4);
+  __mmask8 hit = __mmask8((1u << lanes) - 1);
+  hit &= vclip_axis(ox, dxi, vdiv(one, _mm512_abs_pd(ddx)), c.lx, k0, k1);
+  hit &= vclip_axis(oy, dyi, vdiv(one, _mm512_abs_pd(ddy)), c.ly, k0, k1);
+  hit &= vclip_axis(oz, dzi, vdiv(one, _mm512_abs_pd(ddz)), c.lz, k0, k1);
+  hit &= _mm512_cmple_epi64_mask(k0, k1);
+  // A ray longer than the 12-bit counter loses its far end.
+  k1 = imin(k1, _mm512_add_epi64(k0, _mm512_set1_epi64(kMaxRaypoints - 1)));
+  const __m512d len = vmul(vsqrt(vadd(vadd(vmul(ddx, ddx), vmul(ddy, ddy)), vmul(ddz, ddz))),
+                           _mm512_set1_pd(1.0 / double(kOne)));  // / 2^16, exactly
+  alignas(64) int64_t m[kSkipCodes][8];
+  vskip_table(dxi, dyi, dzi, m);
+  alignas(64) int64_t d[3][8], x[3][8], n8[8];
   _mm512_store_si512(d[0], dxi);
   _mm512_store_si512(d[1], dyi);
   _mm512_store_si512(d[2], dzi);
-  _mm512_store_si512(o[0], _mm512_add_epi64(_mm512_set1_epi64(c.ex), vround(vmul(phase, ddx))));
-  _mm512_store_si512(o[1], _mm512_add_epi64(_mm512_set1_epi64(c.ey), vround(vmul(phase, ddy))));
-  _mm512_store_si512(o[2], _mm512_add_epi64(_mm512_set1_epi64(c.ez), vround(vmul(phase, ddz))));
-  _mm512_store_pd(iv[0], vdiv(one, _mm512_abs_pd(ddx)));  // 1 / |d|; inf where d = 0 (unused)
-  _mm512_store_pd(iv[1], vdiv(one, _mm512_abs_pd(ddy)));
-  _mm512_store_pd(iv[2], vdiv(one, _mm512_abs_pd(ddz)));
-  const __m512d len = vdiv(vsqrt(vadd(vadd(vmul(ddx, ddx), vmul(ddy, ddy)), vmul(ddz, ddz))), fixed);
-  alignas(64) int64_t m[kSkipCodes][8];
-  vskip_table(dxi, dyi, dzi, m);
-
-  alignas(64) double k0d[8] = {}, k1d[8] = {}, lastd[8];
-  bool ok[8] = {};
-  for (int l = 0; l < lanes; ++l) {
-    const uint32_t p = c.xy[i0 + size_t(l)];
-    const int64_t dl[3] = {d[0][l], d[1][l], d[2][l]}, ol[3] = {o[0][l], o[1][l], o[2][l]};
-    const double il[3] = {iv[0][l], iv[1][l], iv[2][l]};
-    int64_t k0, k1;
-    ok[l] = clip_and_fill(c, (p >> 16) * c.W + (p & 0xffff), dl, ol, il, c.all[i0 + size_t(l)], k0, k1);
+  _mm512_store_si512(x[0], _mm512_add_epi64(ox, _mm512_mullo_epi64(k0, dxi)));
+  _mm512_store_si512(x[1], _mm512_add_epi64(oy, _mm512_mullo_epi64(k0, dyi)));
+  _mm512_store_si512(x[2], _mm512_add_epi64(oz, _mm512_mullo_epi64(k0, dzi)));
+  const __m512i n = _mm512_add_epi64(_mm512_sub_epi64(k1, k0), _mm512_set1_epi64(1));
+  _mm512_store_si512(n8, n);
+  bool ok[8];
+  for (int l = 0; l < 8; ++l) {
+    ok[l] = (hit >> l) & 1;
     if (!ok[l]) continue;
-    k0d[l] = double(k0), k1d[l] = double(k1);
+    const uint32_t p = c.xy[i0 + size_t(l)];
     RayParams& r = c.all[i0 + size_t(l)];
+    r.id = (p >> 16) * c.W + (p & 0xffff);
+    r.X = uint32_t(x[0][l]);
+    r.Y = uint32_t(x[1][l]);
+    r.Z = uint32_t(x[2][l]);
+    r.dX = int32_t(d[0][l]);
+    r.dY = int32_t(d[1][l]);
+    r.dZ = int32_t(d[2][l]);
+    r.N = uint16_t(n8[l]);
+    r.octant = octant_of(r.dX, r.dY, r.dZ);
     r.m[0] = 1;
     for (int s = 1; s < kSkipCodes; ++s) r.m[s] = uint16_t(m[s][l]);
   }
-  for (int l = 0; l < 8; ++l) lastd[l] = ok[l] ? double(c.all[i0 + size_t(l)].N - 1) : 1.0;
+  const __m512d k0d = _mm512_cvtepi64_pd(k0), k1d = _mm512_cvtepi64_pd(k1);
+  // last = N - 1 (1 where the ray misses or N = 1: not used there).
+  const __m512i last = _mm512_sub_epi64(n, _mm512_set1_epi64(1));
+  const __m512d lastd = _mm512_cvtepi64_pd(
+      _mm512_mask_blend_epi64(__mmask8(hit & _mm512_cmpgt_epi64_mask(last, _mm512_setzero_si512())),
+                              _mm512_set1_epi64(1), last));
   // Depth cue: f0 = round(cue((k0 + phase) * len)), dF = round((cue((k1 + phase) * len) - f0) / last).
-  const __m512i f0 = vround(vcue(c, vmul(vadd(_mm512_load_pd(k0d), phase), len)));
-  const __m512d c1 = vcue(c, vmul(vadd(_mm512_load_pd(k1d), phase), len));
-  const __m512i df = vround(vdiv(vsub(c1, _mm512_cvtepi64_pd(f0)), _mm512_load_pd(lastd)));
+  const __m512i f0 = vround(vcue(c, vmul(vadd(k0d, phase), len)));
+  const __m512d c1 = vcue(c, vmul(vadd(k1d, phase), len));
+  const __m512i df = vround(vdiv(vsub(c1, _mm512_cvtepi64_pd(f0)), lastd));
   alignas(64) int64_t f0s[8], dfs[8];
   _mm512_store_si512(f0s, f0);
   _mm512_store_si512(dfs, df);
