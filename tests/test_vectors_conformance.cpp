@@ -84,7 +84,7 @@ static const bool hls_registered = (register_hls_backend(), true);
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, FrameVectors,
                          ::testing::Combine(::testing::Values("surface", "mip", "mixed", "blend"),
-                                            ::testing::Values("golden", "golden-readable", "hls"),
+                                            ::testing::Values("golden", "golden-readable", "golden-scalar", "hls"),
                                             ::testing::Bool()),
                          [](const auto& info) {
                            std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param) +
