@@ -140,10 +140,68 @@ struct Lanes {
 #pragma GCC target("avx512f")
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-template <uint32_t kAhead>
+// weight_entry (tables/weight_table.cpp) computed in the lanes instead of
+// gathered from the 1 MiB table, which competes with the image for the cache.
+// With wx0 = 31 - 2a, wx1 = 2a + 1 (likewise y with b, z with g) and corner
+// c = 4 ax + 2 az + ay counted where bit c of D8 is 0,
+//   N = sum_ax wx[ax] * T(ax),  T(ax) = sum_az wz[az] * S(ax, az),
+//   S(ax, az) = sum_ay [bit c clear] wy[ay],   W = min(255, (N + 64) >> 7).
+// Every S is at most 32, T at most 1024, N at most 32768, so two of them share
+// a lane in 16-bit halves and one 32-bit multiply forms a two-term dot product
+// in its upper half, with nothing carried in from the lower one:
+//   (lo + hi << 16) * (v + u << 16) = lo * v + (lo * u + hi * v) << 16 (mod 2^32)
+// where lo * v < 2^16. Per-lane constants come from in-register tables indexed
+// by 4-bit fields (vpermd looks at the index's low 4 bits only).
+struct WeightConsts {
+  __m512i keep;  // [n]: byte k (k < 4) 0xFF where bit k of n is 0 (a corner of omega_l)
+  __m512i wy4;   // [b]: bytes wy0, wy1, wy0, wy1
+  __m512i w01;   // [u]: (2u + 1) | (31 - 2u) << 16, for z and for x
+  __m512i lo8, hi16, half;
+};
+
+inline WeightConsts weight_consts() {
+  alignas(64) uint32_t keep[16], wy4[16], w01[16];
+  for (uint32_t u = 0; u < 16; ++u) {
+    keep[u] = 0;
+    for (uint32_t k = 0; k < 4; ++k)
+      if (!(u & (1u << k))) keep[u] |= 0xFFu << (8 * k);
+    const uint32_t lo = 31 - 2 * u, hi = 2 * u + 1;
+    wy4[u] = lo | hi << 8 | lo << 16 | hi << 24;
+    w01[u] = hi | lo << 16;
+  }
+  return WeightConsts{_mm512_load_si512(keep), _mm512_load_si512(wy4), _mm512_load_si512(w01),
+                      _mm512_set1_epi32(0x00FF00FF), _mm512_set1_epi32(int(0xFFFF0000u)),
+                      _mm512_set1_epi32(64 << 16)};
+}
+
+// weight_entry(weight_address(element::corners(e, X0), a, b, g)) per lane, from
+// the element and the 8.16 positions (X0 = bit 16 of px; a, b, g = bits 15:12).
+inline __m512i weight16(const WeightConsts& k, __m512i e, __m512i px, __m512i py, __m512i pz) {
+  const __m512i x0x4 = _mm512_and_si512(_mm512_srli_epi32(px, 14), _mm512_set1_epi32(4));
+  const __m512i d_lo = _mm512_srlv_epi32(e, _mm512_add_epi32(x0x4, _mm512_set1_epi32(16)));  // D8 in bits 7:0
+  const __m512i wy = _mm512_permutexvar_epi32(_mm512_srli_epi32(py, 12), k.wy4);
+  // ax = 0 from D8 bits 3:0, ax = 1 from bits 7:4. Bytes: [az ay] = [00, 01, 10, 11].
+  const __m512i q0 = _mm512_and_si512(_mm512_permutexvar_epi32(d_lo, k.keep), wy);
+  const __m512i q1 = _mm512_and_si512(_mm512_permutexvar_epi32(_mm512_srli_epi32(d_lo, 4), k.keep), wy);
+  // S(ax, 0) | S(ax, 1) << 16.
+  const __m512i s0 = _mm512_and_si512(_mm512_add_epi32(q0, _mm512_srli_epi32(q0, 8)), k.lo8);
+  const __m512i s1 = _mm512_and_si512(_mm512_add_epi32(q1, _mm512_srli_epi32(q1, 8)), k.lo8);
+  // T(ax) in the upper half: S(ax, 0) * wz0 + S(ax, 1) * wz1.
+  const __m512i wz = _mm512_permutexvar_epi32(_mm512_srli_epi32(pz, 12), k.w01);
+  const __m512i t0 = _mm512_mullo_epi32(s0, wz), t1 = _mm512_mullo_epi32(s1, wz);
+  // T(0) | T(1) << 16, then N = T(0) * wx0 + T(1) * wx1 in the upper half.
+  const __m512i t = _mm512_or_si512(_mm512_srli_epi32(t0, 16), _mm512_and_si512(t1, k.hi16));
+  const __m512i wx = _mm512_permutexvar_epi32(_mm512_srli_epi32(px, 12), k.w01);
+  const __m512i nn = _mm512_mullo_epi32(t, wx);
+  // (N + 64) >> 7 from N << 16 plus a lower half below 2^16 (N + 64 < 2^16).
+  return _mm512_min_epu32(_mm512_srli_epi32(_mm512_add_epi32(nn, k.half), 23), _mm512_set1_epi32(255));
+}
+
+template <uint32_t kAhead, bool kArithmeticWeights>
 void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
              RayResult* results, size_t n) {
   Lanes st;
+  const WeightConsts wk = weight_consts();
   size_t next = 0;
   // Puts the next ray with N > 0 into lane l (rays of N = 0 visit nothing:
   // their result is written at once). False if there is none left.
@@ -285,18 +343,23 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
         __m512i c = cu;
         const __mmask16 weighted = _mm512_mask_cmpneq_epi32_mask(work, dc, zero);
         if (weighted) {
-          // A = D8 << 12 | g << 8 | b << 4 | a; D8 = D >> (4 * X0) (element::corners).
-          const __m512i x0x4 = _mm512_and_si512(_mm512_srli_epi32(px, 14), _mm512_set1_epi32(4));
-          const __m512i d8 = _mm512_and_si512(_mm512_srlv_epi32(e, _mm512_add_epi32(x0x4, _mm512_set1_epi32(16))), ff);
-          const __m512i addr = _mm512_or_si512(
-              _mm512_or_si512(_mm512_slli_epi32(d8, 12), _mm512_and_si512(_mm512_srli_epi32(pz, 4), _mm512_set1_epi32(0xF00))),
-              _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(py, 8), _mm512_set1_epi32(0xF0)),
-                              _mm512_and_si512(_mm512_srli_epi32(px, 12), _mm512_set1_epi32(0xF))));
-          // Bytes are gathered as the aligned word holding them (never past the table's end).
-          const __m512i word = _mm512_mask_i32gather_epi32(zero, weighted, _mm512_andnot_si512(_mm512_set1_epi32(3), addr),
-                                                           weights, 1);
-          const __m512i w = _mm512_and_si512(
-              _mm512_srlv_epi32(word, _mm512_slli_epi32(_mm512_and_si512(addr, _mm512_set1_epi32(3)), 3)), ff);
+          __m512i w;
+          if constexpr (kArithmeticWeights) {
+            w = weight16(wk, e, px, py, pz);
+          } else {
+            // A = D8 << 12 | g << 8 | b << 4 | a; D8 = D >> (4 * X0) (element::corners).
+            const __m512i x0x4 = _mm512_and_si512(_mm512_srli_epi32(px, 14), _mm512_set1_epi32(4));
+            const __m512i d8 = _mm512_and_si512(_mm512_srlv_epi32(e, _mm512_add_epi32(x0x4, _mm512_set1_epi32(16))), ff);
+            const __m512i addr = _mm512_or_si512(
+                _mm512_or_si512(_mm512_slli_epi32(d8, 12), _mm512_and_si512(_mm512_srli_epi32(pz, 4), _mm512_set1_epi32(0xF00))),
+                _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(py, 8), _mm512_set1_epi32(0xF0)),
+                                _mm512_and_si512(_mm512_srli_epi32(px, 12), _mm512_set1_epi32(0xF))));
+            // Bytes are gathered as the aligned word holding them (never past the table's end).
+            const __m512i word = _mm512_mask_i32gather_epi32(zero, weighted, _mm512_andnot_si512(_mm512_set1_epi32(3), addr),
+                                                             weights, 1);
+            w = _mm512_and_si512(
+                _mm512_srlv_epi32(word, _mm512_slli_epi32(_mm512_and_si512(addr, _mm512_set1_epi32(3)), 3)), ff);
+          }
           const __m512i wdc = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(w, dc), round), 8);
           c = _mm512_mask_sub_epi32(c, weighted, cu, wdc);
         }
@@ -375,6 +438,51 @@ FastKernel resolve(FastKernel k) {
 }
 }  // namespace
 
+// For tests/test_golden_fast.cpp, which declares it: weight16 on n values
+// addr[i] = weight_address(D8, a, b, g), each once with X0 = 0 and once with
+// X0 = 1 (out[2i], out[2i + 1]), the other bits of the inputs junk. False (and
+// nothing written) where the vector kernel is not built or the CPU lacks it.
+#ifdef RBCVR_LANES16
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+namespace {
+void weight16_lanes(const uint32_t* addr, uint8_t* out, size_t n) {
+  const WeightConsts k = weight_consts();
+  for (size_t i = 0; i < n; i += 8) {
+    alignas(64) uint32_t e[16], px[16], py[16], pz[16], w[16];
+    for (int l = 0; l < 16; ++l) {
+      const size_t j = i + size_t(l / 2);
+      const uint32_t a = j < n ? addr[j] : 0, x0 = uint32_t(l & 1);
+      const uint32_t d8 = (a >> 12) & 0xFFu, junk = ~a & 0xFu;
+      e[l] = 0x5AA5u | (x0 ? d8 << 20 | junk << 16 : d8 << 16 | junk << 24) | 0x30000000u;
+      px[l] = (a & 0xFu) << 12 | x0 << 16 | 0x00AA0FFFu;
+      py[l] = ((a >> 4) & 0xFu) << 12 | 0x00CD0FFFu;
+      pz[l] = ((a >> 8) & 0xFu) << 12 | 0x00EF0FFFu;
+    }
+    _mm512_store_si512(w, weight16(k, _mm512_load_si512(e), _mm512_load_si512(px), _mm512_load_si512(py),
+                                   _mm512_load_si512(pz)));
+    for (int l = 0; l < 16; ++l)
+      if (i + size_t(l / 2) < n) out[2 * i + size_t(l)] = uint8_t(w[l]);
+  }
+}
+}  // namespace
+#pragma GCC diagnostic pop
+#pragma GCC pop_options
+#endif
+
+bool weight16_for_test(const uint32_t* addr, uint8_t* out, size_t n) {
+#ifdef RBCVR_LANES16
+  if (!fast_kernel_available(FastKernel::kLanes16)) return false;
+  weight16_lanes(addr, out, n);
+  return true;
+#else
+  (void)addr, (void)out, (void)n;
+  return false;
+#endif
+}
+
 const char* fast_kernel_name(FastKernel kernel) {
   return resolve(kernel) == FastKernel::kLanes16 ? "lanes16 (AVX-512)" : "scalar";
 }
@@ -386,7 +494,9 @@ void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameP
 #ifdef RBCVR_LANES16
   if (kernel == FastKernel::kLanes16) {
     // Four raypoints ahead measured best on ch2 (2 to 8 tried; 0 is 1.5x slower on the surface).
-    return lanes16<4>(img, weights, f, rays, results, n);
+    // The PROM's own table is computed in the lanes (weight16); any other is gathered.
+    if (weights == weight_table().data()) return lanes16<4, true>(img, weights, f, rays, results, n);
+    return lanes16<4, false>(img, weights, f, rays, results, n);
   }
 #endif
   for (size_t i = 0; i < n; ++i) results[i] = one_ray(img, weights, f, rays[i]);

@@ -18,6 +18,12 @@
 
 using namespace rbcvr;
 
+namespace rbcvr {
+// golden_fast.cpp: the 16-lane kernel's arithmetic weight on weight addresses,
+// each with X0 = 0 and X0 = 1 (out[2i], out[2i + 1]); false without AVX-512.
+bool weight16_for_test(const uint32_t* addr, uint8_t* out, size_t n);
+}  // namespace rbcvr
+
 namespace {
 
 const FastKernel kKernels[] = {FastKernel::kScalar, FastKernel::kLanes16};
@@ -187,5 +193,43 @@ TEST(GoldenFast, RenderedFrameOfEncodedElements) {
     f.materials[1] = kOpaque;
     for (FastKernel k : kKernels)
       if (fast_kernel_available(k)) expect_identical(k, img, f, fr.rays, "ball mixed " + std::to_string(int(mode)));
+  }
+}
+
+TEST(GoldenFast, LaneWeightsEqualThePromAtEveryAddress) {
+  // The 16-lane kernel computes W instead of reading the table: it must be
+  // weight_entry at all 2^20 addresses, from either half of D (X0 = 0, 1).
+  std::vector<uint32_t> addr(kWeightTableSize);
+  for (uint32_t a = 0; a < kWeightTableSize; ++a) addr[a] = a;
+  std::vector<uint8_t> got(2 * addr.size());
+  if (!weight16_for_test(addr.data(), got.data(), addr.size())) GTEST_SKIP() << "no AVX-512 here";
+  size_t bad = 0;
+  for (uint32_t a = 0; a < kWeightTableSize; ++a)
+    for (uint32_t x0 = 0; x0 < 2; ++x0)
+      if (got[2 * a + x0] != weight_entry(a) && ++bad <= 5)
+        ADD_FAILURE() << "address " << a << " X0 " << x0 << ": " << int(got[2 * a + x0]) << " vs "
+                      << int(weight_entry(a));
+  EXPECT_EQ(bad, 0u);
+}
+
+TEST(GoldenFast, AnyOtherWeightTableIsStillRead) {
+  // fast_golden_rays promises golden_ray for the table it is given: a table
+  // other than the PROM's (here every entry 255 - W) goes through the gather.
+  std::mt19937 rng(5);
+  const RbcImage img = random_image(33, 20, 11, rng);
+  std::vector<uint8_t> table(weight_table());
+  for (auto& w : table) w = uint8_t(255 - w);
+  const FastImage fi = make_fast_image(img);
+  std::vector<RayParams> rays;
+  for (uint32_t i = 0; i < 150; ++i) rays.push_back(random_ray(i, rng, 1 + int(rng() % 400)));
+  for (FastKernel k : kKernels) {
+    if (!fast_kernel_available(k)) continue;
+    for (int w = 0; w < 4; ++w) {
+      const FrameParams f = random_frame(img, rng, w);
+      std::vector<RayResult> got(rays.size());
+      fast_golden_rays(fi, table.data(), f, rays.data(), got.data(), rays.size(), k);
+      for (size_t i = 0; i < rays.size(); ++i)
+        EXPECT_EQ(got[i], golden_ray(img, table.data(), f, rays[i])) << name(k) << " frame " << w << " ray " << i;
+    }
   }
 }
