@@ -14,9 +14,11 @@
 //    would otherwise queue one behind the other);
 //  - the weight look-up is skipped where its result cannot matter;
 //  - with AVX-512 (chosen at run time), sixteen rays advance in lockstep, one
-//    per vector lane: their element and weight fetches are gathers, so the
-//    memory latencies of independent rays overlap, and a lane whose ray has
-//    ended takes the next ray at once (rays end at different times). Each
+//    per vector lane: their element fetches are gathers, so the memory
+//    latencies of independent rays overlap, and a lane whose ray has ended
+//    takes the next ray at once (rays end at different times). With the
+//    PROM's own table the weight is computed in the lanes from its definition
+//    (cheaper than a gather into 1 MiB); any other table is gathered. Each
 //    ray's arithmetic stays its own, so every RayResult is unchanged.
 #pragma once
 #include <cstddef>
