@@ -8,6 +8,7 @@
 #include "cache_model.hpp"
 #include "encoder.hpp"
 #include "error.hpp"
+#include "table1.hpp"
 #include "timing_model.hpp"
 #include "weight_table.hpp"
 
@@ -29,24 +30,27 @@ uint32_t pt(uint32_t x, uint32_t y, uint32_t z, RaypointClass c) { return pack_p
 
 }  // namespace
 
+// The paper's own counts (table1.hpp kPaperTable1), non-empty raypoints at 360 ns.
+static FrameCounts paper_counts(const PaperRow& row) {
+  FrameCounts c;
+  c.raypoints = row.raypoints;
+  c.empty = row.empty;
+  c.below = row.raypoints - row.empty;
+  c.misses = row.misses;
+  c.hits = row.hits;
+  return c;
+}
+
 TEST(TimingModel, PaperTable1CountsGiveDesignTimes) {
-  // DESIGN.md section 10: the paper's counts, non-empty raypoints at 360 ns.
-  FrameCounts a;
-  a.raypoints = 1058672;
-  a.empty = 801152;
-  a.below = a.raypoints - a.empty;
-  a.misses = 580276;
-  a.hits = 478396;
+  // DESIGN.md section 10: 575 ms and 331 ms against the paper's 568 and 332.
+  const FrameCounts a = paper_counts(kPaperTable1[0]);
+  ASSERT_EQ(a.raypoints, 1058672u);
   ASSERT_EQ(a.hits + a.misses, a.raypoints);
   EXPECT_EQ(std::lround(one_vu_ns(a) / 1e6), 575);
   EXPECT_NEAR(a.hit_ratio(), 0.452, 0.0005);
 
-  FrameCounts b;
-  b.raypoints = 775312;
-  b.empty = 411214;
-  b.below = b.raypoints - b.empty;
-  b.misses = 140417;
-  b.hits = 634895;
+  const FrameCounts b = paper_counts(kPaperTable1[1]);
+  ASSERT_EQ(b.raypoints, 775312u);
   ASSERT_EQ(b.hits + b.misses, b.raypoints);
   EXPECT_EQ(std::lround(one_vu_ns(b) / 1e6), 331);
   EXPECT_NEAR(b.hit_ratio(), 0.819, 0.0005);
