@@ -7,6 +7,9 @@
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define RBCVR_LANES16 1
+#ifndef RBCVR_GROUPS
+#define RBCVR_GROUPS 2
+#endif
 #endif
 
 namespace rbcvr {
@@ -115,21 +118,26 @@ RayResult one_ray(const FastImage& img, const uint8_t* weights, const FrameParam
 }
 
 #ifdef RBCVR_LANES16
-// Sixteen rays in the sixteen 32-bit lanes of AVX-512 registers. Per lane the
-// arithmetic is one_ray's, step for step (masks stand for its branches); the
-// state a lane does not touch this step is kept by masked operations. When a
-// lane's ray ends, the state is spilled to `Lanes`, the result written and the
-// next ray loaded into the lane.
-struct Lanes {
+// Sixteen rays in the sixteen 32-bit lanes of AVX-512 registers: a lane
+// group. Per lane the arithmetic is one_ray's, step for step (masks stand for
+// its branches); the state a lane does not touch this step is kept by masked
+// operations. When a lane's ray ends, its result is written and the next ray
+// loaded into that lane alone. Several groups advance in turn, so that the
+// element fetches of one overlap the arithmetic of the others: each group's
+// step waits on its own fetch, the loop's critical path.
+struct LaneGroup {
   static constexpr int kW = 16;
+  // In registers while the group runs.
+  __m512i v_px, v_py, v_pz, v_fq, v_rem, v_shift, v_dx, v_dy, v_dz, v_df;
+  __m512i v_opq, v_emp, v_dis, v_bel, v_ful, v_acc[kMaterials];
+  __mmask16 active, landed;
+  // Memory side: a new ray's registers are loaded from here, results spilled here.
   alignas(64) uint32_t px[kW], py[kW], pz[kW], fq[kW], rem[kW], shift[kW];
   alignas(64) uint32_t dx[kW], dy[kW], dz[kW], df[kW];
   alignas(64) uint32_t ax[kW], ay[kW], az[kW];  // kAhead * m[0] * d: the prefetch distance
-  alignas(64) uint32_t opq[kW], vis[kW], emp[kW], dis[kW], bel[kW], ful[kW];
-  alignas(64) uint32_t acc[kMaterials][kW];
-  alignas(64) uint32_t m[kSkipCodes][kW];  // m[s] of lane l at s * 16 + l: one gather
+  alignas(64) uint32_t m[kSkipCodes][kW];       // m[s] of lane l at [s][l]
+  alignas(64) uint32_t opq[kW], emp[kW], dis[kW], bel[kW], ful[kW], acc[kMaterials][kW];
   uint32_t ray[kW];
-  uint16_t landed = 0;
 };
 
 // Everything up to pop_options (the lambdas included) may use AVX-512; it is
@@ -197,15 +205,14 @@ inline __m512i weight16(const WeightConsts& k, __m512i e, __m512i px, __m512i py
   return _mm512_min_epu32(_mm512_srli_epi32(_mm512_add_epi32(nn, k.half), 23), _mm512_set1_epi32(255));
 }
 
-template <uint32_t kAhead, bool kArithmeticWeights>
+template <uint32_t kAhead, bool kArithmeticWeights, int kGroups>
 void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
              RayResult* results, size_t n) {
-  Lanes st;
   const WeightConsts wk = weight_consts();
   size_t next = 0;
-  // Puts the next ray with N > 0 into lane l (rays of N = 0 visit nothing:
-  // their result is written at once). False if there is none left.
-  auto take = [&](int l) {
+  // Puts the next ray with N > 0 into lane l of g's memory side (rays of N = 0
+  // visit nothing: their result is written at once). False if none is left.
+  auto take = [&](LaneGroup& g, int l) {
     for (; next < n; ++next) {
       const RayParams& r = rays[next];
       if (r.N == 0) {
@@ -214,43 +221,37 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
         results[next] = o;
         continue;
       }
-      st.px[l] = r.X & kPositionMask;
-      st.py[l] = r.Y & kPositionMask;
-      st.pz[l] = r.Z & kPositionMask;
-      st.fq[l] = r.F0;
-      st.rem[l] = r.N;
-      st.shift[l] = 8 + 3 * (r.octant & 7u);
-      st.dx[l] = uint32_t(r.dX);
-      st.dy[l] = uint32_t(r.dY);
-      st.dz[l] = uint32_t(r.dZ);
-      st.df[l] = uint32_t(r.dF);
-      st.ax[l] = kAhead * r.m[0] * uint32_t(r.dX);
-      st.ay[l] = kAhead * r.m[0] * uint32_t(r.dY);
-      st.az[l] = kAhead * r.m[0] * uint32_t(r.dZ);
-      st.opq[l] = st.vis[l] = st.emp[l] = st.dis[l] = st.bel[l] = st.ful[l] = 0;
-      for (int t = 0; t < kMaterials; ++t) st.acc[t][l] = 0;
-      for (int k = 0; k < kSkipCodes; ++k) st.m[k][l] = r.m[k];
-      st.landed &= uint16_t(~(1u << l));
-      st.ray[l] = uint32_t(next++);
+      g.px[l] = r.X & kPositionMask;
+      g.py[l] = r.Y & kPositionMask;
+      g.pz[l] = r.Z & kPositionMask;
+      g.fq[l] = r.F0;
+      g.rem[l] = r.N;
+      g.shift[l] = 8 + 3 * (r.octant & 7u);
+      g.dx[l] = uint32_t(r.dX);
+      g.dy[l] = uint32_t(r.dY);
+      g.dz[l] = uint32_t(r.dZ);
+      g.df[l] = uint32_t(r.dF);
+      g.ax[l] = kAhead * r.m[0] * uint32_t(r.dX);
+      g.ay[l] = kAhead * r.m[0] * uint32_t(r.dY);
+      g.az[l] = kAhead * r.m[0] * uint32_t(r.dZ);
+      for (int k = 0; k < kSkipCodes; ++k) g.m[k][l] = r.m[k];
+      g.ray[l] = uint32_t(next++);
       return true;
     }
     return false;
   };
-  auto finish = [&](int l) {
-    RayResult& o = results[st.ray[l]];
+  // The result of lane l, from the spilled accumulators and counters.
+  auto finish = [&](const LaneGroup& g, int l) {
+    RayResult& o = results[g.ray[l]];
     o = RayResult{};
-    o.id = rays[st.ray[l]].id;
-    for (int t = 0; t < kMaterials; ++t) o.acc[t] = st.acc[t][l];
-    o.opaque = uint8_t(st.opq[l]);
-    o.landed = (st.landed >> l) & 1u;
-    o.count = RayCounters{st.vis[l], st.emp[l], st.dis[l], st.bel[l], st.ful[l]};
+    o.id = rays[g.ray[l]].id;
+    for (int t = 0; t < kMaterials; ++t) o.acc[t] = g.acc[t][l];
+    o.opaque = uint8_t(g.opq[l]);
+    o.landed = (g.landed >> l) & 1u;
+    // Every visited raypoint is in exactly one of the four classes.
+    o.count = RayCounters{g.emp[l] + g.dis[l] + g.bel[l] + g.ful[l], g.emp[l], g.dis[l], g.bel[l], g.ful[l]};
   };
-  __mmask16 active = 0;
-  for (int l = 0; l < Lanes::kW; ++l)
-    if (take(l)) active |= __mmask16(1u << l);
-  if (!active) return;
 
-  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512i one = _mm512_set1_epi32(1), zero = _mm512_setzero_si512();
   const __m512i ff = _mm512_set1_epi32(0xFF), pos_mask = _mm512_set1_epi32(int(kPositionMask));
   const __m512i thr = _mm512_set1_epi32(f.threshold);
@@ -265,9 +266,9 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
   const __m512i ym = _mm512_set1_epi32(int(((1u << (by - 1)) - 1) << (bx + 1)));
   const __m512i zm = _mm512_set1_epi32(int(((1u << (img.bz - 1)) - 1) << (bx + by)));
   const unsigned ysh = unsigned(16 - bx), zsh = unsigned(17 - bx - by);  // bx, by <= 8
-  const __m512i two = _mm512_set1_epi32(2), seven = _mm512_set1_epi32(7);
-  const __m512i matv[kMaterials] = {_mm512_set1_epi32(0), _mm512_set1_epi32(1), _mm512_set1_epi32(2),
-                                    _mm512_set1_epi32(3)};
+  const __m512i two = _mm512_set1_epi32(2), four = _mm512_set1_epi32(4), seven = _mm512_set1_epi32(7);
+  const bool any_translucent = f.materials[0] == kTranslucent || f.materials[1] == kTranslucent ||
+                               f.materials[2] == kTranslucent || f.materials[3] == kTranslucent;
   auto omega = [&](__m512i x, __m512i y, __m512i z) {
     return _mm512_or_si512(
         _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(x, 15), xm),
@@ -276,84 +277,96 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
                                         _mm512_and_si512(_mm512_srli_epi32(z, 15), two)),
                         _mm512_and_si512(_mm512_srli_epi32(y, 16), one)));
   };
-  const void* slots = img.slots;
-  const void* mtab = &st.m[0][0];
+  const uint32_t* slots = img.slots;
 
-  __m512i px, py, pz, fq, rem, shift, dx, dy, dz, df, opq, vis, emp, dis, bel, ful, acc[kMaterials];
-  __mmask16 landed;
-  auto load = [&] {
-    px = _mm512_load_si512(st.px); py = _mm512_load_si512(st.py); pz = _mm512_load_si512(st.pz);
-    fq = _mm512_load_si512(st.fq); rem = _mm512_load_si512(st.rem); shift = _mm512_load_si512(st.shift);
-    dx = _mm512_load_si512(st.dx); dy = _mm512_load_si512(st.dy); dz = _mm512_load_si512(st.dz);
-    df = _mm512_load_si512(st.df); opq = _mm512_load_si512(st.opq); vis = _mm512_load_si512(st.vis);
-    emp = _mm512_load_si512(st.emp); dis = _mm512_load_si512(st.dis); bel = _mm512_load_si512(st.bel);
-    ful = _mm512_load_si512(st.ful);
-    for (int t = 0; t < kMaterials; ++t) acc[t] = _mm512_load_si512(st.acc[t]);
-    landed = st.landed;
+  // The registers of the lanes in `fresh` from their new rays (take wrote
+  // them to memory), the accumulators and counters of the lanes in `ended`
+  // cleared: only those lanes change.
+  auto reload = [&](LaneGroup& g, __mmask16 ended, __mmask16 fresh) {
+    g.landed &= __mmask16(~ended);
+    g.active |= fresh;
+    g.v_px = _mm512_mask_load_epi32(g.v_px, fresh, g.px);
+    g.v_py = _mm512_mask_load_epi32(g.v_py, fresh, g.py);
+    g.v_pz = _mm512_mask_load_epi32(g.v_pz, fresh, g.pz);
+    g.v_fq = _mm512_mask_load_epi32(g.v_fq, fresh, g.fq);
+    g.v_rem = _mm512_mask_load_epi32(g.v_rem, fresh, g.rem);
+    g.v_shift = _mm512_mask_load_epi32(g.v_shift, fresh, g.shift);
+    g.v_dx = _mm512_mask_load_epi32(g.v_dx, fresh, g.dx);
+    g.v_dy = _mm512_mask_load_epi32(g.v_dy, fresh, g.dy);
+    g.v_dz = _mm512_mask_load_epi32(g.v_dz, fresh, g.dz);
+    g.v_df = _mm512_mask_load_epi32(g.v_df, fresh, g.df);
+    const __mmask16 keep = __mmask16(~ended);
+    g.v_opq = _mm512_maskz_mov_epi32(keep, g.v_opq);
+    g.v_emp = _mm512_maskz_mov_epi32(keep, g.v_emp);
+    g.v_dis = _mm512_maskz_mov_epi32(keep, g.v_dis);
+    g.v_bel = _mm512_maskz_mov_epi32(keep, g.v_bel);
+    g.v_ful = _mm512_maskz_mov_epi32(keep, g.v_ful);
+    for (int t = 0; t < kMaterials; ++t) g.v_acc[t] = _mm512_maskz_mov_epi32(keep, g.v_acc[t]);
   };
-  auto store = [&] {
-    _mm512_store_si512(st.px, px); _mm512_store_si512(st.py, py); _mm512_store_si512(st.pz, pz);
-    _mm512_store_si512(st.fq, fq); _mm512_store_si512(st.rem, rem); _mm512_store_si512(st.shift, shift);
-    _mm512_store_si512(st.dx, dx); _mm512_store_si512(st.dy, dy); _mm512_store_si512(st.dz, dz);
-    _mm512_store_si512(st.df, df); _mm512_store_si512(st.opq, opq); _mm512_store_si512(st.vis, vis);
-    _mm512_store_si512(st.emp, emp); _mm512_store_si512(st.dis, dis); _mm512_store_si512(st.bel, bel);
-    _mm512_store_si512(st.ful, ful);
-    for (int t = 0; t < kMaterials; ++t) _mm512_store_si512(st.acc[t], acc[t]);
-    st.landed = landed;
+  // Lanes whose ray ended this step give their result and take the next ray.
+  auto refill = [&](LaneGroup& g, __mmask16 ended) {
+    _mm512_store_si512(g.opq, g.v_opq);
+    _mm512_store_si512(g.emp, g.v_emp);
+    _mm512_store_si512(g.dis, g.v_dis);
+    _mm512_store_si512(g.bel, g.v_bel);
+    _mm512_store_si512(g.ful, g.v_ful);
+    for (int t = 0; t < kMaterials; ++t) _mm512_store_si512(g.acc[t], g.v_acc[t]);
+    __mmask16 fresh = 0;
+    for (__mmask16 e = ended; e; e &= __mmask16(e - 1)) {
+      const int l = __builtin_ctz(e);
+      finish(g, l);
+      if (take(g, l)) fresh |= __mmask16(1u << l);
+    }
+    reload(g, ended, fresh);
   };
-  load();
-  while (active) {
+
+  // One raypoint of every active lane of g: one_ray's loop body.
+  auto advance = [&](LaneGroup& g) {
+    const __mmask16 active = g.active;
     // Step 1: the element of each active lane's cell.
-    const __m512i e = _mm512_mask_i32gather_epi32(zero, active, omega(px, py, pz), slots, 4);
+    const __m512i e = _mm512_mask_i32gather_epi32(zero, active, omega(g.v_px, g.v_py, g.v_pz), slots, 4);
     if constexpr (kAhead > 0) {
       // Touch the elements kAhead raypoints on (assuming no skip, as inside
       // objects, where the fetches cost most), so that they are cached by then.
-      alignas(64) uint32_t ahead[Lanes::kW];
-      _mm512_store_si512(ahead, omega(_mm512_and_si512(_mm512_add_epi32(px, _mm512_load_si512(st.ax)), pos_mask),
-                                      _mm512_and_si512(_mm512_add_epi32(py, _mm512_load_si512(st.ay)), pos_mask),
-                                      _mm512_and_si512(_mm512_add_epi32(pz, _mm512_load_si512(st.az)), pos_mask)));
-      for (int l = 0; l < Lanes::kW; ++l) __builtin_prefetch(img.slots + ahead[l]);
+      alignas(64) uint32_t ahead[LaneGroup::kW];
+      _mm512_store_si512(ahead, omega(_mm512_and_si512(_mm512_add_epi32(g.v_px, _mm512_load_si512(g.ax)), pos_mask),
+                                      _mm512_and_si512(_mm512_add_epi32(g.v_py, _mm512_load_si512(g.ay)), pos_mask),
+                                      _mm512_and_si512(_mm512_add_epi32(g.v_pz, _mm512_load_si512(g.az)), pos_mask)));
+      for (int l = 0; l < LaneGroup::kW; ++l) __builtin_prefetch(slots + ahead[l]);
     }
-    vis = _mm512_mask_add_epi32(vis, active, vis, one);
     // Step 2: classify and process.
     const __m512i cu = _mm512_and_si512(e, ff);
     const __mmask16 is_empty = _mm512_mask_cmpeq_epi32_mask(active, cu, zero);
     const __mmask16 filled = active & ~is_empty;
-    emp = _mm512_mask_add_epi32(emp, is_empty, emp, one);
-    __m512i s = _mm512_maskz_and_epi32(is_empty, _mm512_srlv_epi32(e, shift), seven);
+    g.v_emp = _mm512_mask_add_epi32(g.v_emp, is_empty, g.v_emp, one);
     if (filled) {
       const __m512i t = _mm512_and_si512(_mm512_srli_epi32(e, 28), _mm512_set1_epi32(3));
       const __m512i prop = _mm512_permutexvar_epi32(t, props);
       const __mmask16 opaque = _mm512_mask_cmpeq_epi32_mask(filled, prop, one);
       const __mmask16 transl = _mm512_mask_cmpeq_epi32_mask(filled, prop, two);
       const __mmask16 valid = opaque | transl;
-      dis = _mm512_mask_add_epi32(dis, filled & ~valid, dis, one);
+      g.v_dis = _mm512_mask_add_epi32(g.v_dis, filled & ~valid, g.v_dis, one);
       const __m512i dc = _mm512_and_si512(_mm512_srli_epi32(e, 8), ff);
-      const __m512i cue = _mm512_and_si512(_mm512_srli_epi32(fq, 8), ff);
       const __mmask16 below1 = _mm512_mask_cmplt_epu32_mask(valid, cu, thr);
-      const __mmask16 rest = valid & ~below1;
-      // Landed opaque raypoints whose C must reach T and whose largest I cannot raise O: full, nothing else.
-      const __m512i imax = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(cu, cue), round), 8);
-      __mmask16 sure = rest & opaque & landed & _mm512_cmpge_epu32_mask(cu, dc);
-      sure = _mm512_mask_cmpge_epu32_mask(sure, _mm512_sub_epi32(cu, dc), thr);
-      sure = _mm512_mask_cmple_epu32_mask(sure, imax, opq);
-      const __mmask16 work = rest & ~sure;
-      __mmask16 full = sure, below = below1;
+      // All sixteen lanes share the weight computation, so (unlike one_ray)
+      // there is nothing to gain from sorting out raypoints that need none.
+      const __mmask16 work = valid & ~below1;
+      __mmask16 below = below1;
       if (work) {
         __m512i c = cu;
         const __mmask16 weighted = _mm512_mask_cmpneq_epi32_mask(work, dc, zero);
         if (weighted) {
           __m512i w;
           if constexpr (kArithmeticWeights) {
-            w = weight16(wk, e, px, py, pz);
+            w = weight16(wk, e, g.v_px, g.v_py, g.v_pz);
           } else {
             // A = D8 << 12 | g << 8 | b << 4 | a; D8 = D >> (4 * X0) (element::corners).
-            const __m512i x0x4 = _mm512_and_si512(_mm512_srli_epi32(px, 14), _mm512_set1_epi32(4));
+            const __m512i x0x4 = _mm512_and_si512(_mm512_srli_epi32(g.v_px, 14), four);
             const __m512i d8 = _mm512_and_si512(_mm512_srlv_epi32(e, _mm512_add_epi32(x0x4, _mm512_set1_epi32(16))), ff);
             const __m512i addr = _mm512_or_si512(
-                _mm512_or_si512(_mm512_slli_epi32(d8, 12), _mm512_and_si512(_mm512_srli_epi32(pz, 4), _mm512_set1_epi32(0xF00))),
-                _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(py, 8), _mm512_set1_epi32(0xF0)),
-                                _mm512_and_si512(_mm512_srli_epi32(px, 12), _mm512_set1_epi32(0xF))));
+                _mm512_or_si512(_mm512_slli_epi32(d8, 12), _mm512_and_si512(_mm512_srli_epi32(g.v_pz, 4), _mm512_set1_epi32(0xF00))),
+                _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(g.v_py, 8), _mm512_set1_epi32(0xF0)),
+                                _mm512_and_si512(_mm512_srli_epi32(g.v_px, 12), _mm512_set1_epi32(0xF))));
             // Bytes are gathered as the aligned word holding them (never past the table's end).
             const __m512i word = _mm512_mask_i32gather_epi32(zero, weighted, _mm512_andnot_si512(_mm512_set1_epi32(3), addr),
                                                              weights, 1);
@@ -366,47 +379,69 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
         const __mmask16 below2 = _mm512_mask_cmplt_epi32_mask(work, c, thr);
         const __mmask16 hit = work & ~below2;
         below |= below2;
-        full |= hit;
+        g.v_ful = _mm512_mask_add_epi32(g.v_ful, hit, g.v_ful, one);
         if (hit) {
+          const __m512i cue = _mm512_and_si512(_mm512_srli_epi32(g.v_fq, 8), ff);
           const __m512i i = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(c, cue), round), 8);
           const __mmask16 hit_t = hit & transl;
-          if (hit_t)
+          if (any_translucent && hit_t)
             for (int k = 0; k < kMaterials; ++k) {
-              const __mmask16 mk = _mm512_mask_cmpeq_epi32_mask(hit_t, t, matv[k]);
-              acc[k] = _mm512_mask_min_epu32(acc[k], mk, _mm512_add_epi32(acc[k], i), acc_max);
+              const __mmask16 mk = _mm512_mask_cmpeq_epi32_mask(hit_t, t, _mm512_set1_epi32(k));
+              g.v_acc[k] = _mm512_mask_min_epu32(g.v_acc[k], mk, _mm512_add_epi32(g.v_acc[k], i), acc_max);
             }
           const __mmask16 hit_o = hit & opaque;
-          opq = _mm512_mask_max_epu32(opq, hit_o, opq, i);
-          const __mmask16 lands = hit_o & ~landed;
-          landed |= lands;
-          rem = _mm512_mask_min_epi32(rem, lands, rem, landing);
+          g.v_opq = _mm512_mask_max_epu32(g.v_opq, hit_o, g.v_opq, i);
+          const __mmask16 lands = hit_o & ~g.landed;
+          g.landed |= lands;
+          g.v_rem = _mm512_mask_min_epi32(g.v_rem, lands, g.v_rem, landing);
         }
       }
-      bel = _mm512_mask_add_epi32(bel, below, bel, one);
-      ful = _mm512_mask_add_epi32(ful, full, ful, one);
+      g.v_bel = _mm512_mask_add_epi32(g.v_bel, below, g.v_bel, one);
     }
-    // Step 3: advance by m[s] raypoints.
-    // m[0] for filled lanes (s = 0); the table only where a lane skips.
-    __m512i step = _mm512_load_si512(st.m[0]);
-    if (is_empty) step = _mm512_mask_i32gather_epi32(step, is_empty, _mm512_add_epi32(_mm512_slli_epi32(s, 4), lane), mtab, 4);
-    px = _mm512_and_si512(_mm512_add_epi32(px, _mm512_mullo_epi32(step, dx)), pos_mask);
-    py = _mm512_and_si512(_mm512_add_epi32(py, _mm512_mullo_epi32(step, dy)), pos_mask);
-    pz = _mm512_and_si512(_mm512_add_epi32(pz, _mm512_mullo_epi32(step, dz)), pos_mask);
-    fq = _mm512_add_epi32(fq, _mm512_mullo_epi32(step, df));
-    rem = _mm512_max_epi32(_mm512_sub_epi32(rem, step), zero);
-    const __mmask16 still = _mm512_mask_cmpgt_epi32_mask(active, rem, zero);
-    __mmask16 ended = active & ~still;
-    active = still;
-    if (ended) {
-      store();
-      while (ended) {
-        const int l = __builtin_ctz(ended);
-        ended &= __mmask16(ended - 1);
-        finish(l);
-        if (take(l)) active |= __mmask16(1u << l);
+    // Step 3: advance by m[s] raypoints: m[0] where the lane is not empty (s = 0).
+    __m512i step = _mm512_load_si512(g.m[0]);
+    if (is_empty) {
+      // m[s] by a tree of blends on the bits of s: a few cycles on the loop's
+      // critical path, where a gather would take tens.
+      const __m512i s = _mm512_maskz_and_epi32(is_empty, _mm512_srlv_epi32(e, g.v_shift), seven);
+      const __mmask16 b0 = _mm512_test_epi32_mask(s, one), b1 = _mm512_test_epi32_mask(s, two),
+                      b2 = _mm512_test_epi32_mask(s, four);
+      const __m512i m01 = _mm512_mask_mov_epi32(step, b0, _mm512_load_si512(g.m[1]));
+      const __m512i m23 = _mm512_mask_mov_epi32(_mm512_load_si512(g.m[2]), b0, _mm512_load_si512(g.m[3]));
+      const __m512i m45 = _mm512_mask_mov_epi32(_mm512_load_si512(g.m[4]), b0, _mm512_load_si512(g.m[5]));
+      const __m512i m67 = _mm512_mask_mov_epi32(_mm512_load_si512(g.m[6]), b0, _mm512_load_si512(g.m[7]));
+      step = _mm512_mask_mov_epi32(_mm512_mask_mov_epi32(m01, b1, m23), b2, _mm512_mask_mov_epi32(m45, b1, m67));
+    }
+    g.v_px = _mm512_and_si512(_mm512_add_epi32(g.v_px, _mm512_mullo_epi32(step, g.v_dx)), pos_mask);
+    g.v_py = _mm512_and_si512(_mm512_add_epi32(g.v_py, _mm512_mullo_epi32(step, g.v_dy)), pos_mask);
+    g.v_pz = _mm512_and_si512(_mm512_add_epi32(g.v_pz, _mm512_mullo_epi32(step, g.v_dz)), pos_mask);
+    g.v_fq = _mm512_add_epi32(g.v_fq, _mm512_mullo_epi32(step, g.v_df));
+    g.v_rem = _mm512_max_epi32(_mm512_sub_epi32(g.v_rem, step), zero);
+    g.active = _mm512_mask_cmpgt_epi32_mask(active, g.v_rem, zero);
+    if (const __mmask16 ended = active & ~g.active) refill(g, ended);
+  };
+
+  LaneGroup groups[kGroups];
+  bool any = false;
+  for (LaneGroup& g : groups) {
+    g.landed = g.active = 0;
+    g.v_px = g.v_py = g.v_pz = g.v_fq = g.v_rem = g.v_shift = zero;
+    g.v_dx = g.v_dy = g.v_dz = g.v_df = g.v_opq = g.v_emp = g.v_dis = g.v_bel = g.v_ful = zero;
+    for (int t = 0; t < kMaterials; ++t) g.v_acc[t] = zero;
+    __mmask16 fresh = 0;
+    for (int l = 0; l < LaneGroup::kW; ++l)
+      if (take(g, l)) fresh |= __mmask16(1u << l);
+    // Lanes left without a ray are never active, so their memory side is never read.
+    reload(g, 0xFFFF, fresh);
+    any |= g.active != 0;
+  }
+  while (any) {
+    any = false;
+    for (LaneGroup& g : groups)
+      if (g.active) {
+        advance(g);
+        any = true;
       }
-      load();
-    }
   }
 }
 #pragma GCC diagnostic pop
@@ -495,8 +530,8 @@ void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameP
   if (kernel == FastKernel::kLanes16) {
     // Four raypoints ahead measured best on ch2 (2 to 8 tried; 0 is 1.5x slower on the surface).
     // The PROM's own table is computed in the lanes (weight16); any other is gathered.
-    if (weights == weight_table().data()) return lanes16<4, true>(img, weights, f, rays, results, n);
-    return lanes16<4, false>(img, weights, f, rays, results, n);
+    if (weights == weight_table().data()) return lanes16<4, true, RBCVR_GROUPS>(img, weights, f, rays, results, n);
+    return lanes16<4, false, RBCVR_GROUPS>(img, weights, f, rays, results, n);
   }
 #endif
   for (size_t i = 0; i < n; ++i) results[i] = one_ray(img, weights, f, rays[i]);
