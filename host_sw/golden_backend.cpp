@@ -46,16 +46,11 @@ class GoldenBackend : public VuBackend {
       });
       return;
     }
-    // Work is handed out in runs of consecutive rays (with the host's 8x8
-    // screen blocks, whole blocks, whose rays share cache blocks). The
-    // vector kernel keeps 16 rays in flight and idles lanes only at the end of
-    // a run, so its runs are longer.
-    const size_t run = kernel_ == FastKernel::kScalar ? 64 : 512;
+    // The kernels take rays from one queue in batches of consecutive rays
+    // (with the host's 8x8 screen blocks, half blocks, whose rays share cache
+    // blocks), so no thread idles before the frame's last batch.
     const FastImage img = make_fast_image(*setup.image);
-    parallel_for((rays.size() + run - 1) / run, threads_, [&](size_t c) {
-      const size_t b = c * run, e = std::min(rays.size(), b + run);
-      fast_golden_rays(img, setup.weights, setup.frame, rays.data() + b, results.data() + b, e - b, kernel_);
-    }, 1);
+    fast_golden_rays(img, setup.weights, setup.frame, rays.data(), results.data(), rays.size(), threads_, kernel_);
   }
 
  private:

@@ -1,6 +1,10 @@
 #include "golden_fast.hpp"
 
+#include <algorithm>
+#include <atomic>
+
 #include "error.hpp"
+#include "parallel.hpp"
 #include "golden_vu.hpp"
 #include "weight_table.hpp"
 
@@ -117,6 +121,35 @@ RayResult one_ray(const FastImage& img, const uint8_t* weights, const FrameParam
   return o;
 }
 
+// Rays handed out in batches of consecutive rays (in the host's issue order,
+// screen block by screen block, so that a batch's rays share cache blocks) to
+// the kernels running on each host thread. Every thread keeps its lanes busy
+// until the frame's last batch, not just to the end of a fixed share.
+class RayQueue {
+ public:
+  RayQueue(size_t n, size_t batch) : n_(n), batch_(batch) {}
+  // [begin, end) of the next batch; false once every ray is handed out.
+  // Leaves both untouched when there is none.
+  bool claim(size_t& begin, size_t& end) {
+    const size_t b = next_.fetch_add(batch_, std::memory_order_relaxed);
+    if (b >= n_) return false;
+    begin = b;
+    end = std::min(n_, b + batch_);
+    return true;
+  }
+
+ private:
+  const size_t n_, batch_;
+  std::atomic<size_t> next_{0};
+};
+
+void scalar_rays(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
+                 RayResult* results, RayQueue& queue) {
+  size_t b, e;
+  while (queue.claim(b, e))
+    for (size_t i = b; i < e; ++i) results[i] = one_ray(img, weights, f, rays[i]);
+}
+
 #ifdef RBCVR_LANES16
 // Sixteen rays in the sixteen 32-bit lanes of AVX-512 registers: a lane
 // group. Per lane the arithmetic is one_ray's, step for step (masks stand for
@@ -207,13 +240,14 @@ inline __m512i weight16(const WeightConsts& k, __m512i e, __m512i px, __m512i py
 
 template <uint32_t kAhead, bool kArithmeticWeights, int kGroups>
 void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
-             RayResult* results, size_t n) {
+             RayResult* results, RayQueue& queue) {
   const WeightConsts wk = weight_consts();
-  size_t next = 0;
+  size_t next = 0, end = 0;  // the batch of rays claimed from the queue
   // Puts the next ray with N > 0 into lane l of g's memory side (rays of N = 0
   // visit nothing: their result is written at once). False if none is left.
   auto take = [&](LaneGroup& g, int l) {
-    for (; next < n; ++next) {
+    for (;; ++next) {
+      if (next == end && !queue.claim(next, end)) return false;
       const RayParams& r = rays[next];
       if (r.N == 0) {
         RayResult o;
@@ -238,7 +272,6 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
       g.ray[l] = uint32_t(next++);
       return true;
     }
-    return false;
   };
   // The result of lane l, from the spilled accumulators and counters.
   auto finish = [&](const LaneGroup& g, int l) {
@@ -523,18 +556,23 @@ const char* fast_kernel_name(FastKernel kernel) {
 }
 
 void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
-                      RayResult* results, size_t n, FastKernel kernel) {
+                      RayResult* results, size_t n, int threads, FastKernel kernel) {
   kernel = resolve(kernel);
   if (!fast_kernel_available(kernel)) throw Error(std::string("golden: kernel ") + fast_kernel_name(kernel) + " is not available on this CPU");
+  threads = std::max(1, std::min(resolve_threads(threads), int((n + 63) / 64)));  // no pool for a handful of rays
+  // Batches of 32: whole half screen blocks, a lane group's worth of rays.
+  RayQueue queue(n, 32);
+  parallel_for(size_t(threads), threads, [&](size_t) {
 #ifdef RBCVR_LANES16
-  if (kernel == FastKernel::kLanes16) {
-    // Four raypoints ahead measured best on ch2 (2 to 8 tried; 0 is 1.5x slower on the surface).
-    // The PROM's own table is computed in the lanes (weight16); any other is gathered.
-    if (weights == weight_table().data()) return lanes16<4, true, RBCVR_GROUPS>(img, weights, f, rays, results, n);
-    return lanes16<4, false, RBCVR_GROUPS>(img, weights, f, rays, results, n);
-  }
+    if (kernel == FastKernel::kLanes16) {
+      // Four raypoints ahead measured best on ch2 (0 to 8 tried; 0 is 1.4x slower on the surface).
+      // The PROM's own table is computed in the lanes (weight16); any other is gathered.
+      if (weights == weight_table().data()) return lanes16<4, true, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
+      return lanes16<4, false, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
+    }
 #endif
-  for (size_t i = 0; i < n; ++i) results[i] = one_ray(img, weights, f, rays[i]);
+    scalar_rays(img, weights, f, rays, results, queue);
+  }, 1);
 }
 
 }  // namespace rbcvr

@@ -44,10 +44,11 @@ enum class FastKernel { kAuto, kScalar, kLanes16 };
 bool fast_kernel_available(FastKernel kernel);
 const char* fast_kernel_name(FastKernel kernel);  // what kAuto resolves to, for kAuto
 
-// results[i] = golden_ray(img, weights, frame, rays[i]) for i < n. Throws if
-// `kernel` is not available on this CPU.
+// results[i] = golden_ray(img, weights, frame, rays[i]) for i < n, on
+// `threads` host threads (0 = all cores; the results do not depend on it).
+// Throws if `kernel` is not available on this CPU.
 void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameParams& frame,
-                      const RayParams* rays, RayResult* results, size_t n,
+                      const RayParams* rays, RayResult* results, size_t n, int threads = 1,
                       FastKernel kernel = FastKernel::kAuto);
 
 }  // namespace rbcvr

@@ -82,17 +82,21 @@ void expect_identical(FastKernel kernel, const RbcImage& img, const FrameParams&
   junk.id = 0xDEADBEEF;
   junk.opaque = 77;
   junk.count.visited = 12345;
-  std::vector<RayResult> got(rays.size(), junk);
-  fast_golden_rays(fi, weight_table().data(), f, rays.data(), got.data(), rays.size(), kernel);
-  size_t bad = 0;
-  for (size_t i = 0; i < rays.size(); ++i) {
-    const RayResult want = golden_ray(img, weight_table().data(), f, rays[i]);
-    if (!(got[i] == want) && ++bad <= 3)
-      ADD_FAILURE() << what << " [" << name(kernel) << "] ray " << i << " (N " << rays[i].N << "): O "
-                    << int(got[i].opaque) << " vs " << int(want.opaque) << ", visited " << got[i].count.visited
-                    << " vs " << want.count.visited << ", full " << got[i].count.full << " vs " << want.count.full;
+  // One thread, and two sharing the ray queue (whose batches they take in an order that varies).
+  for (int threads : {1, 2}) {
+    std::vector<RayResult> got(rays.size(), junk);
+    fast_golden_rays(fi, weight_table().data(), f, rays.data(), got.data(), rays.size(), threads, kernel);
+    size_t bad = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const RayResult want = golden_ray(img, weight_table().data(), f, rays[i]);
+      if (!(got[i] == want) && ++bad <= 3)
+        ADD_FAILURE() << what << " [" << name(kernel) << ", " << threads << " threads] ray " << i << " (N "
+                      << rays[i].N << "): O " << int(got[i].opaque) << " vs " << int(want.opaque) << ", visited "
+                      << got[i].count.visited << " vs " << want.count.visited << ", full " << got[i].count.full
+                      << " vs " << want.count.full;
+    }
+    EXPECT_EQ(bad, 0u) << what << " [" << name(kernel) << ", " << threads << " threads]";
   }
-  EXPECT_EQ(bad, 0u) << what << " [" << name(kernel) << "]";
 }
 
 }  // namespace
@@ -227,7 +231,7 @@ TEST(GoldenFast, AnyOtherWeightTableIsStillRead) {
     for (int w = 0; w < 4; ++w) {
       const FrameParams f = random_frame(img, rng, w);
       std::vector<RayResult> got(rays.size());
-      fast_golden_rays(fi, table.data(), f, rays.data(), got.data(), rays.size(), k);
+      fast_golden_rays(fi, table.data(), f, rays.data(), got.data(), rays.size(), 1, k);
       for (size_t i = 0; i < rays.size(); ++i)
         EXPECT_EQ(got[i], golden_ray(img, table.data(), f, rays[i])) << name(k) << " frame " << w << " ray " << i;
     }
