@@ -164,6 +164,7 @@ struct LaneGroup {
   __m512i v_px, v_py, v_pz, v_fq, v_rem, v_shift, v_dx, v_dy, v_dz, v_df;
   __m512i v_opq, v_emp, v_dis, v_bel, v_ful, v_acc[kMaterials];
   __mmask16 active, landed;
+  int parity = 0;
   // Memory side: a new ray's registers are loaded from here, results spilled here.
   alignas(64) uint32_t px[kW], py[kW], pz[kW], fq[kW], rem[kW], shift[kW];
   alignas(64) uint32_t dx[kW], dy[kW], dz[kW], df[kW];
@@ -238,7 +239,7 @@ inline __m512i weight16(const WeightConsts& k, __m512i e, __m512i px, __m512i py
   return _mm512_min_epu32(_mm512_srli_epi32(_mm512_add_epi32(nn, k.half), 23), _mm512_set1_epi32(255));
 }
 
-template <uint32_t kAhead, bool kArithmeticWeights, int kGroups>
+template <uint32_t kAhead, bool kArithmeticWeights, bool kAllOpaque, int kGroups>
 void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f, const RayParams* rays,
              RayResult* results, RayQueue& queue) {
   const WeightConsts wk = weight_consts();
@@ -365,7 +366,8 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
       _mm512_store_si512(ahead, omega(_mm512_and_si512(_mm512_add_epi32(g.v_px, _mm512_load_si512(g.ax)), pos_mask),
                                       _mm512_and_si512(_mm512_add_epi32(g.v_py, _mm512_load_si512(g.ay)), pos_mask),
                                       _mm512_and_si512(_mm512_add_epi32(g.v_pz, _mm512_load_si512(g.az)), pos_mask)));
-      for (int l = 0; l < LaneGroup::kW; ++l) __builtin_prefetch(slots + ahead[l]);
+      const int h = (g.parity ^= 8);
+      for (int l = h; l < h + 8; ++l) __builtin_prefetch(slots + ahead[l]);
     }
     // Step 2: classify and process.
     const __m512i cu = _mm512_and_si512(e, ff);
@@ -374,11 +376,14 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
     g.v_emp = _mm512_mask_add_epi32(g.v_emp, is_empty, g.v_emp, one);
     if (filled) {
       const __m512i t = _mm512_and_si512(_mm512_srli_epi32(e, 28), _mm512_set1_epi32(3));
-      const __m512i prop = _mm512_permutexvar_epi32(t, props);
-      const __mmask16 opaque = _mm512_mask_cmpeq_epi32_mask(filled, prop, one);
-      const __mmask16 transl = _mm512_mask_cmpeq_epi32_mask(filled, prop, two);
-      const __mmask16 valid = opaque | transl;
-      g.v_dis = _mm512_mask_add_epi32(g.v_dis, filled & ~valid, g.v_dis, one);
+      __mmask16 opaque = filled, transl = 0, valid = filled;
+      if constexpr (!kAllOpaque) {
+        const __m512i prop = _mm512_permutexvar_epi32(t, props);
+        opaque = _mm512_mask_cmpeq_epi32_mask(filled, prop, one);
+        transl = _mm512_mask_cmpeq_epi32_mask(filled, prop, two);
+        valid = opaque | transl;
+        g.v_dis = _mm512_mask_add_epi32(g.v_dis, filled & ~valid, g.v_dis, one);
+      }
       const __m512i dc = _mm512_and_si512(_mm512_srli_epi32(e, 8), ff);
       const __mmask16 below1 = _mm512_mask_cmplt_epu32_mask(valid, cu, thr);
       // All sixteen lanes share the weight computation, so (unlike one_ray)
@@ -567,8 +572,14 @@ void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameP
     if (kernel == FastKernel::kLanes16) {
       // Four raypoints ahead measured best on ch2 (0 to 8 tried; 0 is 1.4x slower on the surface).
       // The PROM's own table is computed in the lanes (weight16); any other is gathered.
-      if (weights == weight_table().data()) return lanes16<4, true, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
-      return lanes16<4, false, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
+      // Where every material is opaque (the surface and MIP defaults) the
+      // property look-up and the translucent path are compiled out.
+      const bool all_opaque = std::all_of(f.materials, f.materials + kMaterials, [](uint8_t p) { return p == kOpaque; });
+      if (weights == weight_table().data())
+        return all_opaque ? lanes16<4, true, true, RBCVR_GROUPS>(img, weights, f, rays, results, queue)
+                          : lanes16<4, true, false, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
+      return all_opaque ? lanes16<4, false, true, RBCVR_GROUPS>(img, weights, f, rays, results, queue)
+                        : lanes16<4, false, false, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
     }
 #endif
     scalar_rays(img, weights, f, rays, results, queue);
