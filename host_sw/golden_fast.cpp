@@ -121,25 +121,33 @@ RayResult one_ray(const FastImage& img, const uint8_t* weights, const FrameParam
   return o;
 }
 
-// Rays handed out in batches of consecutive rays (in the host's issue order,
-// screen block by screen block, so that a batch's rays share cache blocks) to
-// the kernels running on each host thread. Every thread keeps its lanes busy
-// until the frame's last batch, not just to the end of a fixed share.
+// Rays handed out in batches of consecutive rays to the kernels on each host
+// thread. The host issues rays screen block by screen block, row by row, so a
+// batch is a strip of the screen whose rays share cache blocks: one thread
+// taking long strips finds in its own cache most of what the previous block
+// fetched (measured: twice as fast as batches of half a block, which put
+// neighbouring rays on different cores). Batches shrink as the frame runs out
+// (guided scheduling), so no thread idles long at the end.
 class RayQueue {
  public:
-  RayQueue(size_t n, size_t batch) : n_(n), batch_(batch) {}
-  // [begin, end) of the next batch; false once every ray is handed out.
-  // Leaves both untouched when there is none.
+  RayQueue(size_t n, int threads, size_t min_batch) : n_(n), parts_(2 * size_t(threads)), min_(min_batch) {}
+  // [begin, end) of the next batch; false (and both untouched) once every ray is handed out.
   bool claim(size_t& begin, size_t& end) {
-    const size_t b = next_.fetch_add(batch_, std::memory_order_relaxed);
-    if (b >= n_) return false;
-    begin = b;
-    end = std::min(n_, b + batch_);
-    return true;
+    size_t b = next_.load(std::memory_order_relaxed);
+    for (;;) {
+      if (b >= n_) return false;
+      const size_t size = std::max(min_, (n_ - b) / parts_);
+      const size_t e = std::min(n_, b + size);
+      if (next_.compare_exchange_weak(b, e, std::memory_order_relaxed)) {
+        begin = b;
+        end = e;
+        return true;
+      }
+    }
   }
 
  private:
-  const size_t n_, batch_;
+  const size_t n_, parts_, min_;
   std::atomic<size_t> next_{0};
 };
 
@@ -565,8 +573,8 @@ void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameP
   kernel = resolve(kernel);
   if (!fast_kernel_available(kernel)) throw Error(std::string("golden: kernel ") + fast_kernel_name(kernel) + " is not available on this CPU");
   threads = std::max(1, std::min(resolve_threads(threads), int((n + 63) / 64)));  // no pool for a handful of rays
-  // Batches of 32: whole half screen blocks, a lane group's worth of rays.
-  RayQueue queue(n, 32);
+  // Down to 64 rays: a screen block, two lane groups' worth.
+  RayQueue queue(n, threads, 64);
   parallel_for(size_t(threads), threads, [&](size_t) {
 #ifdef RBCVR_LANES16
     if (kernel == FastKernel::kLanes16) {
