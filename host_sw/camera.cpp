@@ -413,11 +413,11 @@ bool ray_inside(const RayParams& r, int nx, int ny, int nz) {
 }
 
 // setup_rays with the vector path allowed or not (tests compare the two).
-FrameRays setup_rays_path(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, bool vector) {
+void setup_rays_into(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, bool vector, FrameRays& out) {
   validate_camera(cam);
   validate_settings(s);
   check_dimensions(nx, ny, nz, "rays");
-  FrameRays out;
+  out.frame = FrameParams{};
   out.frame.map = AddressMap::for_dims(nx, ny, nz);
   out.frame.width = uint16_t(s.width);
   out.frame.height = uint16_t(s.height);
@@ -451,16 +451,30 @@ FrameRays setup_rays_path(const Camera& cam, int nx, int ny, int nz, const RaySe
     row[y] = sy * basis.up;
   }
   // Rays are independent: set up in parallel, then the hits are kept in issue
-  // order. Pixel coordinates in block_order's order, without dividing ids.
-  std::vector<uint32_t> xy;  // x | y << 16
-  xy.reserve(size_t(W) * H);
-  for (int by = 0; by < H; by += s.block)
+  // order. Pixel coordinates in block_order's order, without dividing ids;
+  // a row of blocks starts at by * W, so the rows are listed in parallel.
+  // The scratch buffers (and `out.rays`, when the caller reuses it from frame
+  // to frame) keep their memory: a frame allocates nothing once warm.
+  const size_t n = size_t(W) * H;
+  // (References bound here: inside the parallel bodies a thread_local name
+  // would mean the worker's own buffer.)
+  thread_local std::vector<uint32_t> xy_buffer;  // x | y << 16
+  thread_local std::vector<uint8_t> hit_buffer;
+  std::vector<uint32_t>& xy = xy_buffer;
+  std::vector<uint8_t>& hit = hit_buffer;
+  xy.resize(n);
+  hit.assign(n, 0);
+  parallel_for(size_t((H + s.block - 1) / s.block), s.threads, [&](size_t r) {
+    const int by = int(r) * s.block, y1 = std::min(H, by + s.block);
+    uint32_t* p = xy.data() + size_t(by) * W;
     for (int bx = 0; bx < W; bx += s.block)
-      for (int y = by; y < std::min(H, by + s.block); ++y)
-        for (int x = bx; x < std::min(W, bx + s.block); ++x) xy.push_back(uint32_t(x) | uint32_t(y) << 16);
-  const size_t n = xy.size();
-  std::vector<RayParams> all(n);
-  std::vector<uint8_t> hit(n, 0);
+      for (int y = by; y < y1; ++y)
+        for (int x = bx; x < std::min(W, bx + s.block); ++x) *p++ = uint32_t(x) | uint32_t(y) << 16;
+  }, 1);
+  // Every field of a hit is written below; misses are dropped, so stale
+  // contents left from an earlier frame never show.
+  std::vector<RayParams>& all = out.rays;
+  all.resize(n);
   std::vector<double> comp(3 * size_t(W + H));  // column[x].x, .y, .z, then row[y].x, .y, .z
   double* const cc = comp.data();
   double* const rc = cc + 3 * size_t(W);
@@ -516,12 +530,20 @@ FrameRays setup_rays_path(const Camera& cam, int nx, int ny, int nz, const RaySe
       ++kept;
     }
   all.resize(kept);
-  out.rays = std::move(all);
+}
+
+FrameRays setup_rays_path(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, bool vector) {
+  FrameRays out;
+  setup_rays_into(cam, nx, ny, nz, s, vector, out);
   return out;
 }
 
 FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& s) {
   return setup_rays_path(cam, nx, ny, nz, s, true);
+}
+
+void setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& s, FrameRays& out) {
+  setup_rays_into(cam, nx, ny, nz, s, true, out);
 }
 
 }  // namespace rbcvr

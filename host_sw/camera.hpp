@@ -49,6 +49,9 @@ void validate_settings(const RaySettings& settings);
 Camera default_camera(int nx, int ny, int nz);
 
 FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& settings);
+// The same into `out`, whose memory is reused (a walk-through or a viewer
+// renders frame after frame into one FrameRays without allocating).
+void setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& settings, FrameRays& out);
 
 // --- Pieces of setup_rays, public for tests and for the float ref renderer --
 

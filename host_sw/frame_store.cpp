@@ -30,8 +30,13 @@ bool MaterialFrames::operator==(const MaterialFrames& o) const {
          issued == o.issued && meta == o.meta;
 }
 
-MaterialFrames frames_from_results(int width, int height, const std::vector<RayResult>& results) {
-  MaterialFrames f(width, height);
+void frames_from_results(int width, int height, const std::vector<RayResult>& results, MaterialFrames& f) {
+  f.width = width;
+  f.height = height;
+  for (auto& a : f.acc) a.assign(f.pixels(), 0);
+  f.opaque.assign(f.pixels(), 0);
+  f.landed.assign(f.pixels(), 0);
+  f.issued.assign(f.pixels(), 0);
   for (const RayResult& r : results) {
     if (r.id >= f.pixels())
       throw Error("frames: ray id " + std::to_string(r.id) + " outside the " + std::to_string(width) + "x" +
@@ -41,6 +46,11 @@ MaterialFrames frames_from_results(int width, int height, const std::vector<RayR
     f.landed[r.id] = r.landed;
     f.issued[r.id] = 1;
   }
+}
+
+MaterialFrames frames_from_results(int width, int height, const std::vector<RayResult>& results) {
+  MaterialFrames f;
+  frames_from_results(width, height, results, f);
   return f;
 }
 

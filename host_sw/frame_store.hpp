@@ -30,6 +30,8 @@ struct MaterialFrames {
 
 // Scatters per-ray results (ids y*width+x) into frames of the given size.
 MaterialFrames frames_from_results(int width, int height, const std::vector<RayResult>& results);
+// The same into `out`, reusing its memory; meta is left as it was.
+void frames_from_results(int width, int height, const std::vector<RayResult>& results, MaterialFrames& out);
 
 // Result file ("RBCFRAME"): see docs/rendering.md. Written atomically.
 void write_frames(const std::string& path, const MaterialFrames& frames);

@@ -83,23 +83,26 @@ static json camera_json(const Camera& c) {
           {"fov", c.fov_deg}};
 }
 
-RenderOutput render(const RbcImage& image, const RenderRequest& req, VuBackend& backend) {
+void render(const RbcImage& image, const RenderRequest& req, VuBackend& backend, RenderOutput& out) {
   using clock = std::chrono::steady_clock;
-  RenderOutput out;
   const auto t0 = clock::now();
-  out.rays = setup_rays(req.camera, image.nx, image.ny, image.nz, req.rays);
+  setup_rays(req.camera, image.nx, image.ny, image.nz, req.rays, out.rays);
   FrameParams& f = out.rays.frame;
   f.threshold = req.controls.threshold;
   f.landing_run = req.controls.landing_run;
   std::copy(req.controls.materials, req.controls.materials + kMaterials, f.materials);
   weight_table();  // built on first use: not part of the render time
   const auto t1 = clock::now();
-  out.results = run_rays(image, f, out.rays.rays, backend);
+  backend.run(FrameSetup{&image, weight_table().data(), f}, out.rays.rays, out.results);
+  if (out.results.size() != out.rays.rays.size())
+    throw Error("backend " + backend.name() + " returned " + std::to_string(out.results.size()) + " results for " +
+                std::to_string(out.rays.rays.size()) + " rays");
   const auto t2 = clock::now();
   out.seconds_setup = std::chrono::duration<double>(t1 - t0).count();
   out.seconds_vu = std::chrono::duration<double>(t2 - t1).count();
+  out.totals = RayCounters{};
   for (const auto& r : out.results) out.totals += r.count;
-  out.frames = frames_from_results(req.rays.width, req.rays.height, out.results);
+  frames_from_results(req.rays.width, req.rays.height, out.results, out.frames);
   out.frames.meta = json{{"volume", {image.nx, image.ny, image.nz}},
                          {"camera", camera_json(req.camera)},
                          {"step", req.rays.step},
@@ -112,6 +115,11 @@ RenderOutput render(const RbcImage& image, const RenderRequest& req, VuBackend& 
                          {"backend", backend.name()},
                          {"rays", out.rays.rays.size()}}
                         .dump();
+}
+
+RenderOutput render(const RbcImage& image, const RenderRequest& req, VuBackend& backend) {
+  RenderOutput out;
+  render(image, req, backend, out);
   return out;
 }
 

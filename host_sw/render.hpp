@@ -45,6 +45,9 @@ struct RenderOutput {
 
 // Sets up the rays for `image`, runs them on `backend`, gathers the frames.
 RenderOutput render(const RbcImage& image, const RenderRequest& request, VuBackend& backend);
+// The same into `out`, reusing its memory from the previous frame (a
+// walk-through or a viewer loop: once warm, a frame allocates nothing large).
+void render(const RbcImage& image, const RenderRequest& request, VuBackend& backend, RenderOutput& out);
 
 // Runs prepared rays only (what sweeps and the test-vector round trip need).
 std::vector<RayResult> run_rays(const RbcImage& image, const FrameParams& frame,

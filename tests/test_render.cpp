@@ -4,6 +4,7 @@
 // not depend on the thread count, and test vectors round-trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -259,6 +260,35 @@ TEST(Render, ResultsDoNotDependOnThreadCount) {
   EXPECT_TRUE(a.results == b.results);
   EXPECT_TRUE(a.results == c.results);
   EXPECT_TRUE(a.frames == b.frames);
+}
+
+// A RenderOutput reused from frame to frame (a walk-through's loop) holds
+// stale rays, results and planes from the previous, larger frame: none of it
+// may show. Each frame must equal a fresh render, rays and pixels alike.
+TEST(Render, ReusedOutputEqualsAFreshRender) {
+  const RbcImage img = encode_rbc(multi_material(50, 40, 45, 5), 3);
+  auto backend = make_golden_backend(2);
+  const RenderRequest wide = request(orbit(50, 40, 45, 200, 10, 80), 64, mode_defaults(RenderMode::kMip));
+  RenderRequest narrow = request(orbit(50, 40, 45, 30, -20, 80), 48,
+                                 controls(25, 3, {kOpaque, kTranslucent, kTranslucent, kInvalid}));
+  narrow.camera.fov_deg = 12;  // fewer rays hit: the reused buffers shrink
+  RenderOutput reused;
+  for (const RenderRequest* req : std::initializer_list<const RenderRequest*>{&wide, &narrow, &wide}) {
+    render(img, *req, *backend, reused);
+    const RenderOutput fresh = render(img, *req, *backend);
+    ASSERT_FALSE(fresh.results.empty());
+    ASSERT_EQ(reused.rays.rays.size(), fresh.rays.rays.size());
+    for (size_t i = 0; i < fresh.rays.rays.size(); ++i) {
+      const RayParams &a = reused.rays.rays[i], &b = fresh.rays.rays[i];
+      ASSERT_TRUE(a.id == b.id && a.X == b.X && a.Y == b.Y && a.Z == b.Z && a.dX == b.dX && a.dY == b.dY &&
+                  a.dZ == b.dZ && a.F0 == b.F0 && a.dF == b.dF && a.N == b.N && a.octant == b.octant &&
+                  std::equal(a.m, a.m + kSkipCodes, b.m))
+          << "ray " << i;
+    }
+    EXPECT_TRUE(reused.results == fresh.results);
+    EXPECT_TRUE(reused.frames == fresh.frames);
+    EXPECT_EQ(reused.totals, fresh.totals);
+  }
 }
 
 TEST(Render, FramesCarryTheResultsPerPixel) {

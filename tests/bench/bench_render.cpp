@@ -1,7 +1,8 @@
 // Frame time of the golden renderer on the ch2 head, 256x256 rays, default
 // camera, surface and MIP, 2 threads. The reference point (VTK 9.1's CPU
 // fixed-point ray caster on the same head, 2 threads): ~15 ms shaded surface,
-// ~31 ms MIP. "Frame" = host ray setup + the VU backend; "VU" = backend alone
+// ~31 ms MIP. "Frame" = host ray setup + the VU backend + the frames, into
+// buffers reused from the previous frame; "VU" = backend alone
 // (backend "golden": the 16-lane AVX-512 kernel where the CPU has it).
 #include <benchmark/benchmark.h>
 
@@ -47,9 +48,12 @@ void BM_Frame(benchmark::State& state, RenderMode mode) {
   const RenderRequest req = ch2_request(mode);
   auto backend = make_golden_backend(int(state.range(0)));
   weight_table();
+  // One RenderOutput reused from frame to frame, as a viewer or a
+  // walk-through loop keeps it (the first, cold frame is the warm-up).
   RenderOutput out;
+  render(ch2(), req, *backend, out);
   for (auto _ : state) {
-    out = render(ch2(), req, *backend);
+    render(ch2(), req, *backend, out);
     benchmark::DoNotOptimize(out.results.data());
   }
   report(state, out.totals.visited, out.rays.rays.size());
