@@ -52,11 +52,17 @@ void BM_Frame(benchmark::State& state, RenderMode mode) {
   // walk-through loop keeps it (the first, cold frame is the warm-up).
   RenderOutput out;
   render(ch2(), req, *backend, out);
+  double setup = 0, vu = 0;
   for (auto _ : state) {
     render(ch2(), req, *backend, out);
     benchmark::DoNotOptimize(out.results.data());
+    setup += out.seconds_setup;
+    vu += out.seconds_vu;
   }
   report(state, out.totals.visited, out.rays.rays.size());
+  // Where a frame's time goes: ray setup, the VU backend, the rest (frames, metadata).
+  state.counters["setup_ms"] = 1e3 * setup / double(state.iterations());
+  state.counters["vu_ms"] = 1e3 * vu / double(state.iterations());
 }
 
 void BM_VuOnly(benchmark::State& state, RenderMode mode, const char* backend_name = "golden") {
