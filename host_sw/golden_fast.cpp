@@ -171,7 +171,7 @@ struct LaneGroup {
   // In registers while the group runs.
   __m512i v_px, v_py, v_pz, v_fq, v_rem, v_shift, v_dx, v_dy, v_dz, v_df;
   __m512i v_opq, v_emp, v_dis, v_bel, v_ful, v_acc[kMaterials];
-  __mmask16 active, landed;
+  __mmask16 active, landed, ended;  // ended: lanes whose result is not yet written
   int parity = 0;
   // Memory side: a new ray's registers are loaded from here, results spilled here.
   alignas(64) uint32_t px[kW], py[kW], pz[kW], fq[kW], rem[kW], shift[kW];
@@ -464,13 +464,21 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
     g.v_fq = _mm512_add_epi32(g.v_fq, _mm512_mullo_epi32(step, g.v_df));
     g.v_rem = _mm512_max_epi32(_mm512_sub_epi32(g.v_rem, step), zero);
     g.active = _mm512_mask_cmpgt_epi32_mask(active, g.v_rem, zero);
-    if (const __mmask16 ended = active & ~g.active) refill(g, ended);
+    // A refill costs nearly as much for one lane as for several: wait for four
+    // (measured best of 1-4). An ended lane's result no longer changes: its
+    // accumulators, counters and flags are updated only under masks within
+    // `active`, and its remaining count stays 0.
+    g.ended |= active & ~g.active;
+    if (__builtin_popcount(g.ended) >= 4 || (!g.active && g.ended)) {
+      refill(g, g.ended);
+      g.ended = 0;
+    }
   };
 
   LaneGroup groups[kGroups];
   bool any = false;
   for (LaneGroup& g : groups) {
-    g.landed = g.active = 0;
+    g.landed = g.active = g.ended = 0;
     g.v_px = g.v_py = g.v_pz = g.v_fq = g.v_rem = g.v_shift = zero;
     g.v_dx = g.v_dy = g.v_dz = g.v_df = g.v_opq = g.v_emp = g.v_dis = g.v_bel = g.v_ful = zero;
     for (int t = 0; t < kMaterials; ++t) g.v_acc[t] = zero;

@@ -12,14 +12,18 @@
 //  - the element a few raypoints ahead is prefetched, in both kernels (the
 //    next position depends on the element just fetched, so the fetches
 //    would otherwise queue one behind the other);
-//  - the weight look-up is skipped where its result cannot matter;
+//  - the scalar kernel skips the weight look-up where its result cannot matter;
 //  - with AVX-512 (chosen at run time), sixteen rays advance in lockstep, one
-//    per vector lane: their element fetches are gathers, so the memory
-//    latencies of independent rays overlap, and a lane whose ray has ended
-//    takes the next ray at once (rays end at different times). With the
-//    PROM's own table the weight is computed in the lanes from its definition
-//    (cheaper than a gather into 1 MiB); any other table is gathered. Each
-//    ray's arithmetic stays its own, so every RayResult is unchanged.
+//    per vector lane, and two such groups of sixteen in turn, so that one
+//    group's element gather overlaps the other's arithmetic; a lane whose
+//    ray has ended takes the next ray at once (rays end at different times).
+//    With the PROM's own table the weight is computed in the lanes from its
+//    definition (cheaper than a gather into 1 MiB); any other table is
+//    gathered. Each ray's arithmetic stays its own, so every RayResult is
+//    unchanged;
+//  - the host threads take rays from one queue in guided batches of whole
+//    screen-block strips, so neighbouring rays, which share cache blocks,
+//    run on the same core.
 #pragma once
 #include <cstddef>
 #include <cstdint>
