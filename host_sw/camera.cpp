@@ -451,26 +451,28 @@ void setup_rays_into(const Camera& cam, int nx, int ny, int nz, const RaySetting
     row[y] = sy * basis.up;
   }
   // Rays are independent: set up in parallel, then the hits are kept in issue
-  // order. Pixel coordinates in block_order's order, without dividing ids;
-  // a row of blocks starts at by * W, so the rows are listed in parallel.
-  // The scratch buffers (and `out.rays`, when the caller reuses it from frame
-  // to frame) keep their memory: a frame allocates nothing once warm.
+  // order. Pixel coordinates in block_order's order, without dividing ids: a
+  // list that depends on the image and block size only, so it is kept for the
+  // next frame. The scratch buffers (and `out.rays`, when the caller reuses it
+  // from frame to frame) keep their memory: a frame allocates nothing once warm.
   const size_t n = size_t(W) * H;
   // (References bound here: inside the parallel bodies a thread_local name
   // would mean the worker's own buffer.)
   thread_local std::vector<uint32_t> xy_buffer;  // x | y << 16
+  thread_local int xy_key[3] = {0, 0, 0};        // W, H, block of xy_buffer
   thread_local std::vector<uint8_t> hit_buffer;
   std::vector<uint32_t>& xy = xy_buffer;
   std::vector<uint8_t>& hit = hit_buffer;
-  xy.resize(n);
+  if (xy_key[0] != W || xy_key[1] != H || xy_key[2] != s.block) {
+    xy.clear();
+    xy.reserve(n);
+    for (int by = 0; by < H; by += s.block)
+      for (int bx = 0; bx < W; bx += s.block)
+        for (int y = by; y < std::min(H, by + s.block); ++y)
+          for (int x = bx; x < std::min(W, bx + s.block); ++x) xy.push_back(uint32_t(x) | uint32_t(y) << 16);
+    xy_key[0] = W, xy_key[1] = H, xy_key[2] = s.block;
+  }
   hit.assign(n, 0);
-  parallel_for(size_t((H + s.block - 1) / s.block), s.threads, [&](size_t r) {
-    const int by = int(r) * s.block, y1 = std::min(H, by + s.block);
-    uint32_t* p = xy.data() + size_t(by) * W;
-    for (int bx = 0; bx < W; bx += s.block)
-      for (int y = by; y < y1; ++y)
-        for (int x = bx; x < std::min(W, bx + s.block); ++x) *p++ = uint32_t(x) | uint32_t(y) << 16;
-  }, 1);
   // Every field of a hit is written below; misses are dropped, so stale
   // contents left from an earlier frame never show.
   std::vector<RayParams>& all = out.rays;
