@@ -121,9 +121,12 @@ int run_render(const RenderArgs& a) {
   if (!a.save_frames.empty()) write_frames(a.save_frames, out.frames);
   if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name()));
   if (!a.export_dir.empty()) export_vectors(a.export_dir, scene, out);
-  std::printf("rendered %zu rays, %u raypoints in %.1f ms (%.0f Mraypoints/s) -> %s\n", out.rays.rays.size(),
-              out.totals.visited, out.seconds_vu * 1e3,
-              out.seconds_vu > 0 ? out.totals.visited / out.seconds_vu / 1e6 : 0.0, a.out_png.c_str());
+  // One frame in a fresh process: cold caches, the thread pool starting.
+  // Warm frame times are bench_render's (docs/rendering.md, "Measured speed").
+  std::printf("rendered %zu rays, %u raypoints in %.1f ms (%.0f Mraypoints/s; setup %.1f ms; a cold first frame) -> %s\n",
+              out.rays.rays.size(), out.totals.visited, out.seconds_vu * 1e3,
+              out.seconds_vu > 0 ? out.totals.visited / out.seconds_vu / 1e6 : 0.0, out.seconds_setup * 1e3,
+              a.out_png.c_str());
   if (a.compare_ref)
     std::printf("%sreference   -> %s\ndifference x%d -> %s\n", format_ref_comparison(cmp).c_str(),
                 ref_png_path(a.out_png).c_str(), kDiffGain, diff_png_path(a.out_png).c_str());
