@@ -123,17 +123,49 @@ RenderOutput render(const RbcImage& image, const RenderRequest& req, VuBackend& 
   return out;
 }
 
-std::string stats_json(const RenderOutput& out, const std::string& backend_name) {
+FrameTiming render_timed(const RbcImage& image, const RenderRequest& req, VuBackend& backend, int frames,
+                         RenderOutput& out) {
+  if (frames < 1 || frames > 1000) throw Error("repeat: " + std::to_string(frames) + " frames is outside 1..1000");
+  FrameTiming t;
+  t.frames = frames;
+  render(image, req, backend, out);
+  t.cold_setup = t.median_setup = out.seconds_setup;
+  t.cold_vu = t.median_vu = out.seconds_vu;
+  std::vector<double> setup, vu;
+  for (int i = 1; i < frames; ++i) {
+    render(image, req, backend, out);
+    setup.push_back(out.seconds_setup);
+    vu.push_back(out.seconds_vu);
+  }
+  auto median = [](std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    const size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
+  };
+  if (!vu.empty()) {
+    t.median_setup = median(setup);
+    t.median_vu = median(vu);
+  }
+  return t;
+}
+
+std::string stats_json(const RenderOutput& out, const std::string& backend_name, const FrameTiming* timing) {
   const RayCounters& c = out.totals;
+  const double setup = timing ? timing->median_setup : out.seconds_setup;
+  const double vu = timing ? timing->median_vu : out.seconds_vu;
   json j{{"backend", backend_name},
          {"width", out.rays.frame.width},
          {"height", out.rays.frame.height},
          {"rays", out.rays.rays.size()},
          {"raypoints", {{"visited", c.visited}, {"empty", c.empty}, {"discarded", c.discarded},
                         {"below_threshold", c.below}, {"full", c.full}}},
-         {"seconds_setup", out.seconds_setup},
-         {"seconds_render", out.seconds_vu},
-         {"raypoints_per_second", out.seconds_vu > 0 ? double(c.visited) / out.seconds_vu : 0.0}};
+         {"seconds_setup", setup},
+         {"seconds_render", vu},
+         {"raypoints_per_second", vu > 0 ? double(c.visited) / vu : 0.0}};
+  if (timing) {
+    j["frames_timed"] = timing->frames;
+    j["cold_first_frame"] = {{"seconds_setup", timing->cold_setup}, {"seconds_render", timing->cold_vu}};
+  }
   return j.dump(1) + "\n";
 }
 

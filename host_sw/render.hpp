@@ -53,7 +53,23 @@ void render(const RbcImage& image, const RenderRequest& request, VuBackend& back
 std::vector<RayResult> run_rays(const RbcImage& image, const FrameParams& frame,
                                 const std::vector<RayParams>& rays, VuBackend& backend);
 
+// Times of a run of frames of one request (rbcvr render --repeat): the first
+// frame of a process is cold (fresh memory, caches, the thread pool
+// starting); the warm figure is the median of the frames after it.
+struct FrameTiming {
+  int frames = 1;                         // frames rendered
+  double cold_setup = 0, cold_vu = 0;     // the first frame
+  double median_setup = 0, median_vu = 0; // the frames after it (= the first when frames == 1)
+};
+
+// Renders `frames` (>= 1) frames of `request` into `out` (the last stays
+// there; every frame is the same) and times them.
+FrameTiming render_timed(const RbcImage& image, const RenderRequest& request, VuBackend& backend, int frames,
+                         RenderOutput& out);
+
 // The --stats record: raypoint classes, rays, times, raypoints/s (JSON text).
-std::string stats_json(const RenderOutput& out, const std::string& backend_name);
+// Without `timing`, the times are those of `out`'s frame; with it, the warm
+// medians, plus the frame count and the cold first frame's times.
+std::string stats_json(const RenderOutput& out, const std::string& backend_name, const FrameTiming* timing = nullptr);
 
 }  // namespace rbcvr

@@ -291,6 +291,24 @@ TEST(Render, ReusedOutputEqualsAFreshRender) {
   }
 }
 
+TEST(Render, TimedRunsKeepTheFrameAndRefuseBadCounts) {
+  const RbcImage img = encode_rbc(nested_spheres(32, 14, 6, 1, 0), 3);
+  auto backend = make_golden_backend(2);
+  const RenderRequest req = request(orbit(32, 32, 32, 40, 10, 80), 32, mode_defaults(RenderMode::kSurface));
+  RenderOutput one, three;
+  const FrameTiming t1 = render_timed(img, req, *backend, 1, one);
+  EXPECT_EQ(t1.frames, 1);
+  EXPECT_EQ(t1.median_vu, t1.cold_vu);  // one frame: the cold one is all there is
+  const FrameTiming t3 = render_timed(img, req, *backend, 3, three);
+  EXPECT_EQ(t3.frames, 3);
+  EXPECT_GT(t3.median_vu, 0.0);
+  EXPECT_TRUE(one.results == three.results);
+  EXPECT_TRUE(one.frames == three.frames);
+  for (int bad : {0, -1, 1001})
+    EXPECT_NE(test::error_of([&] { render_timed(img, req, *backend, bad, three); }).find("repeat"), std::string::npos)
+        << bad;
+}
+
 TEST(Render, FramesCarryTheResultsPerPixel) {
   const RbcImage img = encode_rbc(nested_spheres(32, 14, 6, 1, 0), 3);
   auto backend = make_golden_backend(1);

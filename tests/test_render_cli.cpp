@@ -58,6 +58,27 @@ TEST(RenderCli, WritesImageStatsFramesAndVectors) {
   EXPECT_EQ(size_t(s["rays"].get<int>()), tv.rays.size());
 }
 
+// --repeat N renders N frames of the same request: the image is that of a
+// single render, the statistics give the warm median and the cold first frame.
+TEST(RenderCli, RepeatTimesWarmFramesAndKeepsTheImage) {
+  const std::string d = test::temp_dir("cli_repeat");
+  std::string log;
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 64 -o " + d + "/one.png", &log), 0) << log;
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 64 --repeat 4 -o " + d + "/four.png --stats " + d + "/s.json", &log), 0)
+      << log;
+  EXPECT_NE(log.find("median of 3 warm frames"), std::string::npos) << log;
+  EXPECT_EQ(read_file(d + "/one.png"), read_file(d + "/four.png"));
+  const auto s = nlohmann::json::parse(read_file(d + "/s.json"));
+  EXPECT_EQ(s["frames_timed"].get<int>(), 4);
+  EXPECT_GT(s["cold_first_frame"]["seconds_render"].get<double>(), 0.0);
+  EXPECT_GT(s["seconds_render"].get<double>(), 0.0);
+  EXPECT_GT(s["seconds_setup"].get<double>(), 0.0);
+  // Out of range: refused, nothing written.
+  EXPECT_NE(cli("render " + scene_rbc() + " --size 64 --repeat 0 -o " + d + "/zero.png", &log), 0);
+  EXPECT_NE(log.find("--repeat"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(d + "/zero.png"));
+}
+
 TEST(RenderCli, HelpListsTheOptions) {
   std::string log;
   EXPECT_NE(test::run_command(kCli + " render --help", &log), 1) << log;

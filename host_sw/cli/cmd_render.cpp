@@ -26,7 +26,7 @@ struct RenderArgs {
   std::string mode = "surface", backend = "golden", labels, classes;
   double fov = NAN, step = 0.95, jitter = 0;
   bool resample = false, compare_ref = false;
-  int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax;
+  int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax, repeat = 1;
 };
 
 glm::dvec3 parse_vec3(const std::string& flag, const std::string& text) {
@@ -105,7 +105,8 @@ int run_render(const RenderArgs& a) {
   const LoadedScene scene = load_scene(a.source, so);
   const RenderRequest req = make_request(a, scene.image);
   auto backend = make_backend(a.backend, a.threads);
-  RenderOutput out = render(scene.image, req, *backend);
+  RenderOutput out;
+  const FrameTiming timing = render_timed(scene.image, req, *backend, a.repeat, out);
   const Image8 screen = compose(out.frames, co);
   RefComparison cmp;
   if (a.compare_ref) {
@@ -119,14 +120,16 @@ int run_render(const RenderArgs& a) {
     write_png(ref_png_path(a.out_png), upscale_bilinear(cmp.ref_image, co.upscale));
   }
   if (!a.save_frames.empty()) write_frames(a.save_frames, out.frames);
-  if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name()));
+  if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name(), &timing));
   if (!a.export_dir.empty()) export_vectors(a.export_dir, scene, out);
-  // One frame in a fresh process: cold caches, the thread pool starting.
-  // Warm frame times are bench_render's (docs/rendering.md, "Measured speed").
-  std::printf("rendered %zu rays, %u raypoints in %.1f ms (%.0f Mraypoints/s; setup %.1f ms; a cold first frame) -> %s\n",
-              out.rays.rays.size(), out.totals.visited, out.seconds_vu * 1e3,
-              out.seconds_vu > 0 ? out.totals.visited / out.seconds_vu / 1e6 : 0.0, out.seconds_setup * 1e3,
-              a.out_png.c_str());
+  // The first frame of a process is cold (fresh memory, caches, the thread
+  // pool starting); --repeat reports the median of the warm frames after it.
+  const double vu = timing.median_vu, setup = timing.median_setup;
+  const std::string which = a.repeat > 1 ? "median of " + std::to_string(a.repeat - 1) + " warm frames"
+                                         : "one cold frame; --repeat N for warm ones";
+  std::printf("rendered %zu rays, %u raypoints in %.2f ms (%.0f Mraypoints/s), setup %.2f ms (%s) -> %s\n",
+              out.rays.rays.size(), out.totals.visited, vu * 1e3, vu > 0 ? out.totals.visited / vu / 1e6 : 0.0,
+              setup * 1e3, which.c_str(), a.out_png.c_str());
   if (a.compare_ref)
     std::printf("%sreference   -> %s\ndifference x%d -> %s\n", format_ref_comparison(cmp).c_str(),
                 ref_png_path(a.out_png).c_str(), kDiffGain, diff_png_path(a.out_png).c_str());
@@ -159,6 +162,10 @@ const Registration reg(
           ->capture_default_str();
       sub.add_option("--upscale", a->upscale, "bilinear magnification of the frame")->capture_default_str();
       sub.add_option("--stats", a->stats, "write statistics JSON");
+      sub.add_option("--repeat", a->repeat,
+                     "render N frames and report the median time of the warm ones after the first")
+          ->check(CLI::Range(1, 1000))
+          ->capture_default_str();
       sub.add_option("--export-vectors", a->export_dir, "write frame.json, rays.bin, results.bin to DIR");
       sub.add_option("--save-frames", a->save_frames, "save the per-material frames for rbcvr compose");
       sub.add_option("--rmax", a->rmax, "distance-coding radius when encoding a NIfTI or synthetic source")
