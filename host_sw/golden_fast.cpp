@@ -11,9 +11,6 @@
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define RBCVR_LANES16 1
-#ifndef RBCVR_GROUPS
-#define RBCVR_GROUPS 2
-#endif
 #endif
 
 namespace rbcvr {
@@ -159,6 +156,10 @@ void scalar_rays(const FastImage& img, const uint8_t* weights, const FrameParams
 }
 
 #ifdef RBCVR_LANES16
+// Lane groups in flight per thread: 2 measured best of 1 to 4 (one group
+// leaves the gather's latency exposed; more spill more state).
+constexpr int kLaneGroups = 2;
+
 // Sixteen rays in the sixteen 32-bit lanes of AVX-512 registers: a lane
 // group. Per lane the arithmetic is one_ray's, step for step (masks stand for
 // its branches); the state a lane does not touch this step is kept by masked
@@ -592,10 +593,10 @@ void fast_golden_rays(const FastImage& img, const uint8_t* weights, const FrameP
       // property look-up and the translucent path are compiled out.
       const bool all_opaque = std::all_of(f.materials, f.materials + kMaterials, [](uint8_t p) { return p == kOpaque; });
       if (weights == weight_table().data())
-        return all_opaque ? lanes16<4, true, true, RBCVR_GROUPS>(img, weights, f, rays, results, queue)
-                          : lanes16<4, true, false, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
-      return all_opaque ? lanes16<4, false, true, RBCVR_GROUPS>(img, weights, f, rays, results, queue)
-                        : lanes16<4, false, false, RBCVR_GROUPS>(img, weights, f, rays, results, queue);
+        return all_opaque ? lanes16<4, true, true, kLaneGroups>(img, weights, f, rays, results, queue)
+                          : lanes16<4, true, false, kLaneGroups>(img, weights, f, rays, results, queue);
+      return all_opaque ? lanes16<4, false, true, kLaneGroups>(img, weights, f, rays, results, queue)
+                        : lanes16<4, false, false, kLaneGroups>(img, weights, f, rays, results, queue);
     }
 #endif
     scalar_rays(img, weights, f, rays, results, queue);
