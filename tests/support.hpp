@@ -1,6 +1,7 @@
 // Shared fixtures for the suites: where the data lives, temporary directories,
 // the default scene and small helpers that several suites need.
 #pragma once
+#include <cmath>
 #include <string>
 
 #include "error.hpp"
@@ -20,6 +21,15 @@ std::string aal_path();
 
 // Runs a shell command and returns its exit status; its output goes to `log`.
 int run_command(const std::string& cmd, std::string* log = nullptr);
+
+// Calls f(x, y, z, r) for every voxel of an n x n x n grid, r being its
+// distance from (c, c, c): the loop of the suites' radial test scenes.
+template <class F>
+void for_each_voxel_radius(int n, double c, F&& f) {
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) f(x, y, z, std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c)));
+}
 
 // The message of the rbcvr::Error that f() throws, or "(no error)".
 template <class F>

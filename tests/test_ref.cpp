@@ -27,17 +27,14 @@ ShadedScene empty_scene(int n) { return {Volume8(n, n, n), Volume8(n, n, n)}; }
 // Nested balls around (c, c, c): radius r_in at v_in inside radius r_out at v_out.
 ShadedScene nested_balls(int n, double c, double r_in, uint8_t v_in, double r_out, uint8_t v_out) {
   ShadedScene s = empty_scene(n);
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) {
-        const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
-        if (r <= r_in) {
-          s.intensity(x, y, z) = v_in;
-          s.material(x, y, z) = 1;
-        } else if (r <= r_out) {
-          s.intensity(x, y, z) = v_out;
-        }
-      }
+  test::for_each_voxel_radius(n, c, [&](int x, int y, int z, double r) {
+    if (r <= r_in) {
+      s.intensity(x, y, z) = v_in;
+      s.material(x, y, z) = 1;
+    } else if (r <= r_out) {
+      s.intensity(x, y, z) = v_out;
+    }
+  });
   return s;
 }
 

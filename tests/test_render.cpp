@@ -29,19 +29,15 @@ namespace {
 // inner ball of material `inner_tag`.
 ShadedScene nested_spheres(int n, double r_outer, double r_inner, int outer_tag, int inner_tag) {
   ShadedScene s{Volume8(n, n, n), Volume8(n, n, n)};
-  const double c = (n - 1) / 2.0;
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) {
-        const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
-        if (r <= r_inner) {
-          s.intensity(x, y, z) = 230;
-          s.material(x, y, z) = uint8_t(inner_tag);
-        } else if (r <= r_outer) {
-          s.intensity(x, y, z) = uint8_t(90 + (x * 7 + y * 13 + z * 5) % 100);
-          s.material(x, y, z) = uint8_t(outer_tag);
-        }
-      }
+  test::for_each_voxel_radius(n, (n - 1) / 2.0, [&](int x, int y, int z, double r) {
+    if (r <= r_inner) {
+      s.intensity(x, y, z) = 230;
+      s.material(x, y, z) = uint8_t(inner_tag);
+    } else if (r <= r_outer) {
+      s.intensity(x, y, z) = uint8_t(90 + (x * 7 + y * 13 + z * 5) % 100);
+      s.material(x, y, z) = uint8_t(outer_tag);
+    }
+  });
   return s;
 }
 

@@ -23,17 +23,13 @@ namespace {
 // A shell (skin) around a ball (brain), as a thresholded surface sees a head.
 RbcImage shell_scene(int n) {
   ShadedScene s{Volume8(n, n, n), Volume8(n, n, n)};
-  const double c = (n - 1) / 2.0;
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) {
-        const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
-        if (r < 0.42 * n && r > 0.36 * n) s.intensity(x, y, z) = uint8_t(120 + (x * 7 + y * 3) % 100);
-        if (r < 0.25 * n) {
-          s.intensity(x, y, z) = 90;
-          s.material(x, y, z) = 1;
-        }
-      }
+  test::for_each_voxel_radius(n, (n - 1) / 2.0, [&](int x, int y, int z, double r) {
+    if (r < 0.42 * n && r > 0.36 * n) s.intensity(x, y, z) = uint8_t(120 + (x * 7 + y * 3) % 100);
+    if (r < 0.25 * n) {
+      s.intensity(x, y, z) = 90;
+      s.material(x, y, z) = 1;
+    }
+  });
   return encode_rbc(s, 3);
 }
 
