@@ -310,8 +310,6 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
   const __m512i zm = _mm512_set1_epi32(int(((1u << (img.bz - 1)) - 1) << (bx + by)));
   const unsigned ysh = unsigned(16 - bx), zsh = unsigned(17 - bx - by);  // bx, by <= 8
   const __m512i two = _mm512_set1_epi32(2), four = _mm512_set1_epi32(4), seven = _mm512_set1_epi32(7);
-  const bool any_translucent = f.materials[0] == kTranslucent || f.materials[1] == kTranslucent ||
-                               f.materials[2] == kTranslucent || f.materials[3] == kTranslucent;
   auto omega = [&](__m512i x, __m512i y, __m512i z) {
     return _mm512_or_si512(
         _mm512_or_si512(_mm512_and_si512(_mm512_srli_epi32(x, 15), xm),
@@ -431,7 +429,7 @@ void lanes16(const FastImage& img, const uint8_t* weights, const FrameParams& f,
           const __m512i cue = _mm512_and_si512(_mm512_srli_epi32(g.v_fq, 8), ff);
           const __m512i i = _mm512_srli_epi32(_mm512_add_epi32(_mm512_mullo_epi32(c, cue), round), 8);
           const __mmask16 hit_t = hit & transl;
-          if (any_translucent && hit_t)
+          if (hit_t)
             for (int k = 0; k < kMaterials; ++k) {
               const __mmask16 mk = _mm512_mask_cmpeq_epi32_mask(hit_t, t, _mm512_set1_epi32(k));
               g.v_acc[k] = _mm512_mask_min_epu32(g.v_acc[k], mk, _mm512_add_epi32(g.v_acc[k], i), acc_max);
