@@ -4,12 +4,16 @@
 # machine is shared and noisy: compare numbers only within one run.
 #   bash scripts/bench.sh            # all benchmarks
 #   bash scripts/bench.sh render     # only bench_render
+#   bash scripts/bench.sh rtl_system # the RTL card on PCI (tests/rtl/bench_rtl_system.cpp)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh $(cd tests/bench && ls bench_*.cpp | sed "s/\.cpp$//") >/dev/null
+targets=$(cd tests/bench && ls bench_*.cpp | sed "s/\.cpp$//")
+# The RTL benchmark exists only where Verilator is (the RTL harness is optional).
+if command -v verilator >/dev/null 2>&1; then targets="$targets bench_rtl_system"; fi
+bash scripts/build.sh $targets >/dev/null
 mkdir -p out/bench
 filter="${1:-}"
-for exe in build/tests/bench_*; do
+for exe in build/tests/bench_* build/tests/rtl/bench_*; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe")
   if [ -n "$filter" ] && [ "$name" != "bench_$filter" ]; then continue; fi

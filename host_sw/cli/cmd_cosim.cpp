@@ -26,7 +26,7 @@ struct CosimArgs {
   std::string dir, scene, out, trace;
   int vus = 2, threads = 0;
   uint32_t seed = 0;
-  bool faults = false, lockstep = false, quiet = false, hit_under_miss = false;
+  bool faults = false, lockstep = false, quiet = false, hit_under_miss = false, poll = false;
 };
 
 // How many rays differ from `want` (results.bin's fields), and the first.
@@ -80,6 +80,7 @@ int run_cosim(const CosimArgs& a) {
     so.seed = a.seed;
     so.faults = a.faults;
     so.hit_under_miss = a.hit_under_miss;
+    so.interrupts = !a.poll;
     so.trace_path = a.trace;
     if (!a.quiet) {
       so.progress_every = 1u << 22;
@@ -93,8 +94,9 @@ int run_cosim(const CosimArgs& a) {
     const sim::RtlSystemStats st = sys.run_frame(setup.weights, tv.frame, tv.rays, got);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const sim::BusCycles& b = st.bus;
-    std::printf("rtl system, %d VU%s%s: %zu rays, %llu raypoints\n", a.vus, a.vus > 1 ? "s" : "",
-                a.vus > 1 && a.hit_under_miss ? ", hit-under-miss cache" : "", tv.rays.size(),
+    std::printf("rtl system, %d VU%s%s, host %s: %zu rays, %llu raypoints\n", a.vus, a.vus > 1 ? "s" : "",
+                a.vus > 1 && a.hit_under_miss ? ", hit-under-miss cache" : "",
+                a.poll ? "polling STATUS" : "on INTA#", tv.rays.size(),
                 static_cast<unsigned long long>(st.raypoints));
     std::printf("clocks %llu = %.3f ms at 33 MHz; fetches %llu, hits %llu, misses %llu, hit ratio %.1f%%\n",
                 static_cast<unsigned long long>(st.clocks), st.ns() * 1e-6, static_cast<unsigned long long>(st.fetches),
@@ -158,11 +160,9 @@ const Registration reg(
       auto a = std::make_shared<CosimArgs>();
       sub.add_option("vectors", a->dir, "VECTORS_DIR with frame.json, rays.bin (and results.bin)")->required();
       sub.add_option("--scene", a->scene, "the .rbc to render (default: frame.json's rbc)");
-      sub.add_option("--vus", a->vus, "Visualization Units of a system back end (1 or 2)")
-          ->check(CLI::Range(1, 2))
-          ->capture_default_str();
-      sub.add_option("--trace", a->trace, "waveform file (FST) of a back end that writes one (rtl)");
-      sub.add_option("--seed", a->seed, "seed for randomised reset and bus faults (0 = none)")->capture_default_str();
+      add_vus(sub, a->vus);
+      add_trace(sub, a->trace);
+      add_seed(sub, a->seed);
       sub.add_flag("--faults", a->faults,
                    "random PCI wait states, disconnects, retries and GNT# removal (seeded by --seed)");
       sub.add_flag("--lockstep", a->lockstep,
@@ -170,6 +170,7 @@ const Registration reg(
       sub.add_flag("--hit-under-miss", a->hit_under_miss,
                    "the cache controller serves the other VU's hits while a fill is on the bus (default: one "
                    "request at a time, as the paper's)");
+      sub.add_flag("--poll", a->poll, "the host polls STATUS instead of waiting for the card's INTA#");
       sub.add_option("-o,--output", a->out, "write the RTL's results.bin here");
       sub.add_flag("-q,--quiet", a->quiet, "no progress on stderr");
       add_threads(sub, a->threads);

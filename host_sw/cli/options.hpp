@@ -3,6 +3,7 @@
 // table1, cosim, sweep, ...). Ranges are CLI11 checks: a bad value is refused
 // before any work, naming the option and the value.
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -47,6 +48,20 @@ inline void add_landing_run(CLI::App& sub, int& landing) {
       ->check(CLI::Range(0, kInfiniteLanding));
 }
 
+// The options of a system model (the clocked and RTL back ends, cosim): one
+// spelling and one range wherever they appear.
+inline void add_vus(CLI::App& sub, int& vus) {
+  sub.add_option("--vus", vus, "Visualization Units of a system back end (1 or 2)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+}
+inline void add_trace(CLI::App& sub, std::string& trace_path) {
+  sub.add_option("--trace", trace_path, "waveform file (FST) of a back end that writes one (rtl)");
+}
+inline void add_seed(CLI::App& sub, uint32_t& seed) {
+  sub.add_option("--seed", seed, "seed for randomised reset and bus faults (0 = none)")->capture_default_str();
+}
+
 // Which VU model runs the rays, and how it is built (BackendOptions).
 struct BackendArgs {
   std::string name = "golden";
@@ -56,16 +71,13 @@ inline void add_backend(CLI::App& sub, BackendArgs& b) {
   std::string names;
   for (const auto& n : backend_names()) names += (names.empty() ? "" : ", ") + n;
   sub.add_option("--backend", b.name, "VU model: " + names)->capture_default_str();
-  sub.add_option("--vus", b.options.vus, "Visualization Units of a system back end (1 or 2)")
-      ->check(CLI::Range(1, 2))
-      ->capture_default_str();
+  add_vus(sub, b.options.vus);
   sub.add_option("--memory-latency", b.options.memory_latency,
                  "clocks per element fetch of the hls unit's ideal memory (1..32)")
       ->check(CLI::Range(1, 32))
       ->capture_default_str();
-  sub.add_option("--trace", b.options.trace_path, "waveform file (FST) of a back end that writes one (rtl)");
-  sub.add_option("--seed", b.options.seed, "seed for randomised reset and bus faults (0 = none)")
-      ->capture_default_str();
+  add_trace(sub, b.options.trace_path);
+  add_seed(sub, b.options.seed);
 }
 
 // Which encoder fills the non-empty code elements (host_sw/preprocess/

@@ -44,7 +44,7 @@
 // time) and the sticky fill_err_o is set, which the host sees in STATUS. A
 // parity error in fill data (fill_perr_i, a clock after the word) clears the
 // line's valid flag too and sets the sticky perr_o. Both clear on
-// invalidate_i and reset.
+// invalidate_i, err_clear_i (CONTROL bit 1) and reset.
 module rbcvr_cache_ctrl #(
   parameter [8:0] Lines        = 9'd384,  // at least 382: every distance 0..381 has its line
   parameter integer HitUnderMiss = 0  // 1: hits served while a fill is on the bus
@@ -64,6 +64,7 @@ module rbcvr_cache_ctrl #(
   // Per frame and per volume (from the PCI unit's registers).
   input  wire [20:0] mdrp_i,         // {Mz, My, Mx}
   input  wire        invalidate_i,   // pulse
+  input  wire        err_clear_i,    // pulse: the host clears the sticky error bits
   // Line fills (the PCI unit's master).
   output wire        fill_req_o,
   output wire [31:0] fill_addr_o,
@@ -237,8 +238,9 @@ module rbcvr_cache_ctrl #(
     clear_d      = clear_q;
     clr_pend_d   = clr_pend_q | invalidate_i;
     clr_idx_d    = clr_idx_q;
-    err_d        = err_q | fill_err_i;
-    perr_d       = perr_q | fill_perr_i;
+    // A new error in the clock of the host's clear survives it.
+    err_d        = (err_q & ~err_clear_i) | fill_err_i;
+    perr_d       = (perr_q & ~err_clear_i) | fill_perr_i;
     kill_d       = kill_q;
     kill_idx_d   = kill_idx_q;
     wline_d      = wline_q;

@@ -4,15 +4,16 @@
 //   0x00 device ID | vendor ID                 read-only (parameters)
 //   0x04 status | command                      command bits 1 (memory space),
 //                                              2 (bus master), 6 (parity error
-//                                              response) are RW, the rest 0;
-//                                              status: DEVSEL timing 01 (medium),
-//                                              RW1C bits 8, 12, 13, 15
+//                                              response), 10 (interrupt disable)
+//                                              are RW, the rest 0; status: 3
+//                                              interrupt status, DEVSEL timing 01
+//                                              (medium), RW1C bits 8, 12, 13, 15
 //   0x08 class code | revision ID              0x0B4000: processor, co-processor
 //   0x0C BIST | header type | latency | CLS    latency timer and cache line size RW
 //   0x10 BAR0                                  32-bit non-prefetchable memory,
 //                                              4 KiB: bits 31:12 RW, 11:0 read 0
 //   0x2C subsystem ID | subsystem vendor ID    read-only (parameters)
-//   0x3C max_lat | min_gnt | int pin | int line   interrupt pin 0 (none); line RW
+//   0x3C max_lat | min_gnt | int pin | int line   interrupt pin 1 (INTA#); line RW
 //   everything else reads 0, writes are ignored
 //
 // Writes honour the byte enables (enumeration software writes single bytes).
@@ -38,9 +39,11 @@ module rbcvr_pci_config #(
   input  wire        ev_master_perr_i,   // data parity error in the master's read data
   input  wire        ev_perr_det_i,      // any data parity error detected
   input  wire        clear_i,
+  input  wire        int_pending_i,      // the card's interrupt condition (status bit 3)
   output wire        mem_en_o,
   output wire        bm_en_o,
   output wire        per_en_o,
+  output wire        int_disable_o,      // command bit 10: INTA# stays released
   output wire [19:0] bar0_o,        // BAR0[31:12]
   output wire [7:0]  lat_timer_o,
   output wire [3:0]  sticky_o       // {detected perr, master data perr, master abort, target abort}
@@ -54,8 +57,9 @@ module rbcvr_pci_config #(
   localparam [5:0] REG_INT     = 6'd15;
   localparam [1:0] DEVSEL_MEDIUM = 2'b01;
   localparam [7:0] HEADER_TYPE0  = 8'h00;
+  localparam [7:0] INT_PIN_INTA  = 8'h01;
 
-  reg        mem_en_q, bm_en_q, per_en_q;
+  reg        mem_en_q, bm_en_q, per_en_q, int_dis_q;
   reg        st_perr_q, st_mabort_q, st_tabort_q, st_mdperr_q;
   reg [7:0]  cls_q, lat_q, int_line_q;
   reg [19:0] bar0_q;
@@ -76,6 +80,7 @@ module rbcvr_pci_config #(
       mem_en_q    <= 1'b0;
       bm_en_q     <= 1'b0;
       per_en_q    <= 1'b0;
+      int_dis_q   <= 1'b0;
       st_perr_q   <= 1'b0;
       st_mabort_q <= 1'b0;
       st_tabort_q <= 1'b0;
@@ -90,6 +95,7 @@ module rbcvr_pci_config #(
         bm_en_q  <= wr_data_i[2];
         per_en_q <= wr_data_i[6];
       end
+      if (wr_cmd && wr_be_i[1]) int_dis_q <= wr_data_i[10];
       // An event in the same clock as its clear wins: nothing is lost.
       st_mdperr_q <= ev_master_perr_i  | (st_mdperr_q & ~clr_mdperr);
       st_tabort_q <= ev_target_abort_i | (st_tabort_q & ~clr_tabort);
@@ -108,10 +114,10 @@ module rbcvr_pci_config #(
 
   // 15 detected parity error, 14 signaled SERR# (none), 13 received master
   // abort, 12 received target abort, 11 signaled target abort (never),
-  // 10:9 DEVSEL timing, 8 master data parity error.
+  // 10:9 DEVSEL timing, 8 master data parity error, 3 interrupt status.
   wire [15:0] status  = {st_perr_q, 1'b0, st_mabort_q, st_tabort_q, 1'b0, DEVSEL_MEDIUM,
-                         st_mdperr_q, 8'h00};
-  wire [15:0] command = {9'h000, per_en_q, 3'b000, bm_en_q, mem_en_q, 1'b0};
+                         st_mdperr_q, 4'h0, int_pending_i, 3'b000};
+  wire [15:0] command = {5'h00, int_dis_q, 3'b000, per_en_q, 3'b000, bm_en_q, mem_en_q, 1'b0};
 
   always @* begin
     case (rd_num_i)
@@ -121,7 +127,7 @@ module rbcvr_pci_config #(
       REG_MISC:   rd_data_o = {8'h00, HEADER_TYPE0, lat_q, cls_q};
       REG_BAR0:   rd_data_o = {bar0_q, 12'h000};
       REG_SUBSYS: rd_data_o = {DEVICE_ID, VENDOR_ID};
-      REG_INT:    rd_data_o = {MAX_LAT, MIN_GNT, 8'h00, int_line_q};
+      REG_INT:    rd_data_o = {MAX_LAT, MIN_GNT, INT_PIN_INTA, int_line_q};
       default:    rd_data_o = 32'h0000_0000;
     endcase
   end
@@ -129,6 +135,7 @@ module rbcvr_pci_config #(
   assign mem_en_o    = mem_en_q;
   assign bm_en_o     = bm_en_q;
   assign per_en_o    = per_en_q;
+  assign int_disable_o = int_dis_q;
   assign bar0_o      = bar0_q;
   assign lat_timer_o = lat_q;
   assign sticky_o    = {st_perr_q, st_mdperr_q, st_mabort_q, st_tabort_q};

@@ -3,7 +3,8 @@
 // Word address bits 9:7 select a 128-word region (docs/rtl_pci.md has the map):
 //
 //   0 control   word 0 ID, 1 STATUS, 2 CONTROL (write: bit 0 invalidates the
-//               cache, bit 1 clears the sticky error bits), 3 MDRP {Mz,My,Mx}
+//               cache, bit 1 clears the sticky error bits), 3 MDRP {Mz,My,Mx},
+//               4 INTMASK (RW): which conditions assert INTA# (below)
 //   1 VU0 raw   word offset = VU register address (hls/vu.hpp map)
 //   2 VU1 raw
 //   3 both raw  broadcast: one write reaches both VUs (the per-frame registers)
@@ -17,6 +18,12 @@
 // whether a first data phase there must be retried (a per-ray write while the
 // VU's shadow registers are busy, a result read while no result is valid),
 // and whether a write must wait (the register port is busy with a tail).
+//
+// INTA# (level, as PCI's interrupts are): asserted while a condition that
+// INTMASK enables holds: [1:0] VU u's result is valid, [3:2] VU u's shadow set
+// is free, [4] a card error (the configuration sticky bits or top_error_i).
+// The host's driver keeps [3:2] set only while it has rays to send, so every
+// interrupt asks for work it can do.
 module rbcvr_pci_regs #(
   parameter [31:0] ID_WORD = 32'h5242_4301  // "RBC", interface version 1
 ) (
@@ -40,7 +47,9 @@ module rbcvr_pci_regs #(
   input  wire [3:0]  sticky_i,
   input  wire        fill_busy_i,
   input  wire [7:0]  top_status_i,
+  input  wire        top_error_i,   // the card's own error (a failed fill, a VU's flag)
   output wire        clear_o,
+  output wire        int_pending_o, // registered: an enabled interrupt condition holds
   // The two VUs.
   output wire [1:0]  vu_wr_valid_o,
   output wire [6:0]  vu_wr_addr_o,
@@ -67,6 +76,8 @@ module rbcvr_pci_regs #(
   localparam [6:0] W_STATUS  = 7'd1;
   localparam [6:0] W_CONTROL = 7'd2;
   localparam [6:0] W_MDRP    = 7'd3;
+  localparam [6:0] W_INTMASK = 7'd4;
+  localparam       INTMASK_W = 5;
   localparam [6:0] W_REGION_LAST = 7'd127;
   localparam [6:0] RAW_FRAME_LAST = 7'd7;   // registers 0..7 per frame, 8.. per ray
   localparam [6:0] RAY_LAST  = 7'd43;
@@ -87,6 +98,8 @@ module rbcvr_pci_regs #(
   reg  [1:0]  pop_q, pop_d, pop_g2_q;
   reg  [20:0] mdrp_q, mdrp_d;
   reg         inval_q, inval_d, clear_q, clear_d, overrun_q, overrun_d;
+  reg  [INTMASK_W-1:0] intmask_q, intmask_d;
+  reg         int_q;
 
   // A VU's shadow registers count as busy from the START write until its
   // registered shadow_free output has had a clock to fall; a result counts as
@@ -106,7 +119,7 @@ module rbcvr_pci_regs #(
 
   assign last_o = off == W_REGION_LAST || (is_raw && off == RAW_FRAME_LAST) ||
                   (is_ray && off == RAY_LAST) || (is_res && off == RES_LAST) ||
-                  (rg == RG_CTRL && off == W_MDRP);
+                  (rg == RG_CTRL && off == W_INTMASK);
   assign retry_o = write_i ?
       ((rg == RG_RAW0 && per_ray && busy[0]) || (rg == RG_RAW1 && per_ray && busy[1]) ||
        (rg == RG_BCAST && per_ray && busy != 2'b00) ||
@@ -126,6 +139,7 @@ module rbcvr_pci_regs #(
         if (off == W_ID) rd_data_o = ID_WORD;
         if (off == W_STATUS) rd_data_o = status;
         if (off == W_MDRP) rd_data_o = {11'h000, mdrp_q};
+        if (off == W_INTMASK) rd_data_o = {{(32 - INTMASK_W){1'b0}}, intmask_q};
       end
       RG_RES0: if (off <= RES_LAST) rd_data_o = vu_res_word_i[31:0];
       RG_RES1: if (off <= RES_LAST) rd_data_o = vu_res_word_i[63:32];
@@ -155,6 +169,7 @@ module rbcvr_pci_regs #(
     tail_vu_d = tail_vu_q;
     tail_cnt_word_d = tail_cnt_word_q;
     mdrp_d = mdrp_q;
+    intmask_d = intmask_q;
     inval_d = 1'b0;
     clear_d = 1'b0;
     overrun_d = overrun_q & ~clear_q;
@@ -178,6 +193,7 @@ module rbcvr_pci_regs #(
             clear_d = wr_data_i[1];
           end
           if (woff == W_MDRP) mdrp_d = wr_data_i[20:0];
+          if (woff == W_INTMASK) intmask_d = wr_data_i[INTMASK_W-1:0];
         end
         RG_RAW0, RG_RAW1, RG_BCAST: begin
           wv_d = wrg == RG_RAW0 ? 2'b01 : (wrg == RG_RAW1 ? 2'b10 : 2'b11);
@@ -211,6 +227,10 @@ module rbcvr_pci_regs #(
     end
   end
 
+  // ---- The interrupt condition ------------------------------------------------
+  wire card_error = top_error_i | (|sticky_i);
+  wire int_cond = |(intmask_q[1:0] & res_ok) | |(intmask_q[3:2] & ~busy) | (intmask_q[4] & card_error);
+
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       wv_q <= 2'b00;
@@ -223,6 +243,8 @@ module rbcvr_pci_regs #(
       pop_q <= 2'b00;
       pop_g2_q <= 2'b00;
       mdrp_q <= 21'd0;
+      intmask_q <= {INTMASK_W{1'b0}};
+      int_q <= 1'b0;
       inval_q <= 1'b0;
       clear_q <= 1'b0;
       overrun_q <= 1'b0;
@@ -237,6 +259,8 @@ module rbcvr_pci_regs #(
       pop_q <= pop_d;
       pop_g2_q <= pop_q;
       mdrp_q <= mdrp_d;
+      intmask_q <= intmask_d;
+      int_q <= int_cond;
       inval_q <= inval_d;
       clear_q <= clear_d;
       overrun_q <= overrun_d;
@@ -251,4 +275,5 @@ module rbcvr_pci_regs #(
   assign mdrp_o = mdrp_q;
   assign cache_invalidate_o = inval_q;
   assign clear_o = clear_q;
+  assign int_pending_o = int_q;
 endmodule

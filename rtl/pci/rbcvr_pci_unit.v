@@ -71,7 +71,11 @@ module rbcvr_pci_unit #(
   // Cache controller control and status.
   output wire [20:0] mdrp_o,              // {Mz[6:0], My[6:0], Mx[6:0]}
   output wire        cache_invalidate_o,  // pulse
-  input  wire [7:0]  top_status_i         // shown to the host in STATUS[31:24]
+  output wire        err_clear_o,         // pulse: CONTROL bit 1, clear the sticky error bits
+  input  wire [7:0]  top_status_i,        // shown to the host in STATUS[31:24]
+  input  wire        top_error_i,         // a card error outside the unit (interrupts, INTMASK bit 4)
+  // INTA#: open drain, level; driven low while an enabled condition holds.
+  output wire        inta_oe_o
 );
   // ---- Configuration header -------------------------------------------------
   wire        mem_en, bm_en, per_en;
@@ -80,6 +84,7 @@ module rbcvr_pci_unit #(
   wire [3:0]  sticky;
   wire [31:0] cfg_rd_data;
   wire        regs_clear;
+  wire        int_pending, int_disable;
   wire        ev_master_abort, ev_target_abort, perr_det, perr_master;
 
   // ---- Target ---------------------------------------------------------------
@@ -147,9 +152,11 @@ module rbcvr_pci_unit #(
     .ev_master_perr_i (perr_master & per_en),
     .ev_perr_det_i    (perr_det),
     .clear_i          (regs_clear),
+    .int_pending_i    (int_pending),
     .mem_en_o         (mem_en),
     .bm_en_o          (bm_en),
     .per_en_o         (per_en),
+    .int_disable_o    (int_disable),
     .bar0_o           (bar0),
     .lat_timer_o      (lat_timer),
     .sticky_o         (sticky)
@@ -174,7 +181,9 @@ module rbcvr_pci_unit #(
     .sticky_i          (sticky),
     .fill_busy_i       (m_busy),
     .top_status_i      (top_status_i),
+    .top_error_i       (top_error_i),
     .clear_o           (regs_clear),
+    .int_pending_o     (int_pending),
     .vu_wr_valid_o     (vu_wr_valid_o),
     .vu_wr_addr_o      (vu_wr_addr_o),
     .vu_wr_data_o      (vu_wr_data_o),
@@ -187,6 +196,10 @@ module rbcvr_pci_unit #(
     .mdrp_o            (mdrp_o),
     .cache_invalidate_o(cache_invalidate_o)
   );
+  // The same pulse clears the card's own sticky bits (cache fill errors).
+  assign err_clear_o = regs_clear;
+  // The condition is registered in the regs; the command register may mask it.
+  assign inta_oe_o = int_pending & ~int_disable;
 
   // ---- Master ---------------------------------------------------------------
   wire [31:0] m_ad;

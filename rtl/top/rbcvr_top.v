@@ -56,6 +56,7 @@ module rbcvr_top #(
   input  wire        idsel_i,
   output wire        req_n_o,
   input  wire        gnt_n_i,
+  output wire        inta_oe_o,        // INTA#: open drain, low while this is 1
   // Cache SRAM
   output wire [15:0] sram_addr_o,
   output wire [31:0] sram_wdata_o,
@@ -94,7 +95,7 @@ module rbcvr_top #(
   wire [Units*PromAw-1:0] prom_addr;
   wire [Units*PromDw-1:0] prom_data = {prom1_data_i, prom0_data_i};
   wire [20:0]        mdrp;
-  wire               cache_invalidate;
+  wire               cache_invalidate, err_clear;
   wire               fill_req, fill_valid, fill_done, fill_err, fill_perr;
   wire [31:0]        fill_addr, fill_data;
   wire [1:0]         fill_idx;
@@ -163,7 +164,10 @@ module rbcvr_top #(
     .vu_res_pop_o      (vu_res_pop),
     .mdrp_o            (mdrp),
     .cache_invalidate_o(cache_invalidate),
-    .top_status_i      (top_status)
+    .err_clear_o       (err_clear),
+    .top_status_i      (top_status),
+    .top_error_i       (cache_fill_err | cache_perr | (|vu_err)),
+    .inta_oe_o         (inta_oe_o)
   );
 
   // ---- Element requests: arbiter and cache controller -----------------------
@@ -199,6 +203,7 @@ module rbcvr_top #(
     .rsp_data_o  (rsp_data),
     .mdrp_i      (mdrp),
     .invalidate_i(cache_invalidate),
+    .err_clear_i (err_clear),
     .fill_req_o  (fill_req),
     .fill_addr_o (fill_addr),
     .fill_valid_i(fill_valid),

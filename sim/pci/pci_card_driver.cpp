@@ -111,6 +111,7 @@ CardDriver::Enumeration CardDriver::enumerate(uint32_t bar_base, uint8_t latency
   e.found = e.vendor != 0xFFFFu;
   if (!e.found) return e;
   e.class_revision = config_read(card::kCfgClass);
+  e.interrupt_pin = uint8_t(config_read(card::kCfgInterrupt) >> 8);
   config_write(card::kCfgBar0, 0xFFFFFFFFu);
   const uint32_t sized = config_read(card::kCfgBar0) & ~0xFu;  // bits 3:0 describe the BAR
   e.bar_size = ~sized + 1u;
@@ -121,6 +122,10 @@ CardDriver::Enumeration CardDriver::enumerate(uint32_t bar_base, uint8_t latency
   config_write(card::kCfgCommand, card::kCmdMemory | card::kCmdBusMaster | card::kCmdParityResponse, 0xC);
   bar_ = e.bar;
   return e;
+}
+
+size_t CardDriver::set_interrupt_mask(uint32_t mask) {
+  return write_burst(card::offset(card::kControl, card::kWordIntMask), {mask});
 }
 
 size_t CardDriver::send_frame(const FrameParams& f) {

@@ -42,6 +42,7 @@ class CardDriver {
     uint32_t class_revision = 0;
     uint32_t bar_size = 0;  // from the BAR sizing
     uint32_t bar = 0;       // assigned
+    uint8_t interrupt_pin = 0;  // 1: INTA#
     bool found = false;
   };
 
@@ -62,6 +63,8 @@ class CardDriver {
   // The result burst from `first_word` through word 7 (which pops).
   size_t read_result(int vu, uint32_t first_word = 0);
   RayResult result(size_t txn) const;
+  // Queued: which conditions assert INTA# (card::int_result, ...).
+  size_t set_interrupt_mask(uint32_t mask);
 
   uint32_t bar() const { return bar_; }
   void set_bar(uint32_t bar) { bar_ = bar; }

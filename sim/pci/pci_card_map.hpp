@@ -13,6 +13,8 @@ inline constexpr int kCfgSubsystem = 11, kCfgInterrupt = 15;
 inline constexpr uint16_t kVendorId = 0x5242, kDeviceId = 0x5643;
 inline constexpr uint32_t kClassRevision = 0x0B400001;  // co-processor, revision 1
 inline constexpr uint32_t kCmdMemory = 1u << 1, kCmdBusMaster = 1u << 2, kCmdParityResponse = 1u << 6;
+inline constexpr uint32_t kCmdInterruptDisable = 1u << 10, kStInterrupt = 1u << (16 + 3);
+inline constexpr uint32_t kInterruptPinInta = 1;  // register 15 byte 1
 inline constexpr uint32_t kStDevselMedium = 1u << (16 + 9);
 inline constexpr uint32_t kStMasterDataParity = 1u << (16 + 8), kStReceivedTargetAbort = 1u << (16 + 12);
 inline constexpr uint32_t kStReceivedMasterAbort = 1u << (16 + 13), kStDetectedParity = 1u << (16 + 15);
@@ -27,9 +29,13 @@ inline constexpr Region ray(int vu) { return vu ? kRay1 : kRay0; }
 inline constexpr Region result(int vu) { return vu ? kResult1 : kResult0; }
 
 // Control region words.
-inline constexpr uint32_t kWordId = 0, kWordStatus = 1, kWordControl = 2, kWordMdrp = 3;
+inline constexpr uint32_t kWordId = 0, kWordStatus = 1, kWordControl = 2, kWordMdrp = 3, kWordIntMask = 4;
 inline constexpr uint32_t kIdWord = 0x52424301;  // "RBC", interface version 1
 inline constexpr uint32_t kCtlInvalidate = 1u << 0, kCtlClearErrors = 1u << 1;
+// INTMASK bits: the conditions that assert INTA# (level).
+inline constexpr uint32_t int_result(int vu) { return 1u << vu; }
+inline constexpr uint32_t int_shadow_free(int vu) { return 1u << (2 + vu); }
+inline constexpr uint32_t kIntError = 1u << 4;
 // STATUS bits.
 inline constexpr uint32_t st_idle(int vu) { return 1u << vu; }
 inline constexpr uint32_t st_shadow_free(int vu) { return 1u << (2 + vu); }

@@ -1,10 +1,8 @@
 // RtlPciUnit: one VerilatedContext and one Vrbcvr_pci_unit per instance.
 #include "sim/rtl/rtl_pci_unit.hpp"
 
-#include <verilated.h>
-#include <verilated_fst_c.h>
-
 #include "Vrbcvr_pci_unit.h"
+#include "sim/rtl/verilated_harness.hpp"
 
 namespace rbcvr::sim {
 
@@ -14,65 +12,31 @@ constexpr int kResetEdges = 2;
 }  // namespace
 
 struct RtlPciUnit::Impl {
-  std::unique_ptr<VerilatedContext> ctx;
-  std::unique_ptr<Vrbcvr_pci_unit> top;
-  std::unique_ptr<VerilatedFstC> fst;
+  VerilatedHarness<Vrbcvr_pci_unit> h;
   uint64_t edges = 0;
 
-  explicit Impl(const Options& opt) : ctx(std::make_unique<VerilatedContext>()) {
-    // The model draws its initial values from the thread's context while it
-    // is built.
-    Verilated::threadContextp(ctx.get());
-    ctx->randReset(opt.seed ? 2 : 0);
-    if (opt.seed) ctx->randSeed(int(opt.seed & 0x7FFFFFFFu));
-    if (!opt.trace_path.empty()) ctx->traceEverOn(true);
-    top = std::make_unique<Vrbcvr_pci_unit>(ctx.get(), "rbcvr_pci_unit");
-    if (!opt.trace_path.empty()) {
-      fst = std::make_unique<VerilatedFstC>();
-      top->trace(fst.get(), 99);
-      fst->open(opt.trace_path.c_str());
-    }
+  explicit Impl(const Options& opt) : h("rbcvr_pci_unit", opt.seed, opt.trace_path, kHalfPeriod) {
     apply(PciUnitIn{});
-    top->clk_i = 0;
-    top->rst_ni = 1;
-    top->eval();
-  }
-
-  ~Impl() {
-    if (fst) fst->close();
-    top->final();
+    h.settle();
   }
 
   void apply(const PciUnitIn& in) {
-    const pci::Signals& s = in.bus;
-    top->ad_i = s.ad;
-    top->cbe_i = s.cbe & 0xFu;
-    top->par_i = s.par;
-    top->frame_n_i = s.frame_n;
-    top->irdy_n_i = s.irdy_n;
-    top->trdy_n_i = s.trdy_n;
-    top->devsel_n_i = s.devsel_n;
-    top->stop_n_i = s.stop_n;
-    top->idsel_i = in.idsel;
-    top->gnt_n_i = in.gnt_n;
-    top->fill_req_i = in.fill_req;
-    top->fill_addr_i = in.fill_addr;
-    top->vu_shadow_free_i = in.vu_shadow_free & 3u;
-    top->vu_idle_i = in.vu_idle & 3u;
-    top->vu_res_valid_i = in.vu_res_valid & 3u;
-    top->vu_res_word_i = in.vu_res_word;
-    top->top_status_i = in.top_status;
+    Vrbcvr_pci_unit& t = h.top();
+    drive_pci_inputs(t, in.bus);
+    t.idsel_i = in.idsel;
+    t.gnt_n_i = in.gnt_n;
+    t.fill_req_i = in.fill_req;
+    t.fill_addr_i = in.fill_addr;
+    t.vu_shadow_free_i = in.vu_shadow_free & 3u;
+    t.vu_idle_i = in.vu_idle & 3u;
+    t.vu_res_valid_i = in.vu_res_valid & 3u;
+    t.vu_res_word_i = in.vu_res_word;
+    t.top_status_i = in.top_status;
+    t.top_error_i = in.top_error;
   }
 
   void clock() {
-    top->clk_i = 0;
-    top->eval();
-    if (fst) fst->dump(ctx->time());
-    ctx->timeInc(kHalfPeriod);
-    top->clk_i = 1;
-    top->eval();
-    if (fst) fst->dump(ctx->time());
-    ctx->timeInc(kHalfPeriod);
+    h.clock();
     ++edges;
   }
 };
@@ -89,33 +53,14 @@ RtlPciUnit& RtlPciUnit::operator=(RtlPciUnit&&) noexcept = default;
 
 void RtlPciUnit::reset() {
   impl_->apply(PciUnitIn{});
-  impl_->top->rst_ni = 0;
-  for (int i = 0; i < kResetEdges; ++i) impl_->clock();
-  impl_->top->rst_ni = 1;
-  impl_->top->eval();
+  impl_->h.reset(kResetEdges);
+  impl_->edges += kResetEdges;
 }
 
 PciUnitOut RtlPciUnit::out() const {
-  const Vrbcvr_pci_unit& t = *impl_->top;
+  const Vrbcvr_pci_unit& t = impl_->h.top();
   PciUnitOut o;
-  pci::Drive& d = o.bus;
-  d.ad = t.ad_o;
-  d.cbe = uint8_t(t.cbe_o);
-  d.par = t.par_o;
-  d.frame_n = t.frame_n_o;
-  d.irdy_n = t.irdy_n_o;
-  d.trdy_n = t.trdy_n_o;
-  d.devsel_n = t.devsel_n_o;
-  d.stop_n = t.stop_n_o;
-  d.perr_n = t.perr_n_o;
-  const struct {
-    bool on;
-    pci::Line line;
-  } oe[] = {{bool(t.ad_oe_o), pci::kAd},         {bool(t.cbe_oe_o), pci::kCbe},     {bool(t.par_oe_o), pci::kPar},
-            {bool(t.frame_oe_o), pci::kFrame},   {bool(t.irdy_oe_o), pci::kIrdy},   {bool(t.trdy_oe_o), pci::kTrdy},
-            {bool(t.devsel_oe_o), pci::kDevsel}, {bool(t.stop_oe_o), pci::kStop},   {bool(t.perr_oe_o), pci::kPerr}};
-  for (const auto& e : oe)
-    if (e.on) d.oe |= pci::line_bit(e.line);
+  o.bus = pci_outputs(t);
   o.req_n = t.req_n_o;
   o.fill_valid = t.fill_valid_o;
   o.fill_idx = uint8_t(t.fill_idx_o);
@@ -130,6 +75,8 @@ PciUnitOut RtlPciUnit::out() const {
   o.vu_res_pop = uint8_t(t.vu_res_pop_o);
   o.mdrp = t.mdrp_o;
   o.cache_invalidate = t.cache_invalidate_o;
+  o.err_clear = t.err_clear_o;
+  o.inta = t.inta_oe_o;
   return o;
 }
 

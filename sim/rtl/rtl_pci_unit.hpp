@@ -28,6 +28,7 @@ struct PciUnitIn {
   uint8_t vu_res_valid = 0;
   uint64_t vu_res_word = 0;    // {VU1 word, VU0 word} at out().vu_res_sel
   uint8_t top_status = 0;
+  bool top_error = false;      // a card error outside the unit (INTMASK bit 4)
 };
 
 struct PciUnitOut {
@@ -43,6 +44,8 @@ struct PciUnitOut {
   uint8_t vu_res_pop = 0;
   uint32_t mdrp = 0;
   bool cache_invalidate = false;
+  bool err_clear = false;  // CONTROL bit 1: the card's sticky error bits clear
+  bool inta = false;       // INTA# driven low
 };
 
 class RtlPciUnit {

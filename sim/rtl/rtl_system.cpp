@@ -3,9 +3,6 @@
 // the PROMs, and the host program that runs a frame over the bus.
 #include "sim/rtl/rtl_system.hpp"
 
-#include <verilated.h>
-#include <verilated_fst_c.h>
-
 #include <algorithm>
 #include <deque>
 #include <optional>
@@ -24,6 +21,7 @@
 #include "sim/pci/pci_host_memory.hpp"
 #include "sim/pci/pci_monitor.hpp"
 #include "sim/prom_model.hpp"
+#include "sim/rtl/verilated_harness.hpp"
 
 namespace rbcvr::sim {
 
@@ -72,6 +70,7 @@ struct CardOut {
   bool lookup = false, hit = false;
   uint32_t blk = 0;
   uint8_t vu_err = 0, vu_idle = 3;
+  bool inta = false;  // INTA# driven low
 };
 
 class Card {
@@ -86,53 +85,15 @@ class Card {
 template <class V>
 class VerilatedCard final : public Card {
  public:
-  VerilatedCard(uint32_t seed, const std::string& trace) : ctx_(std::make_unique<VerilatedContext>()) {
-    // The model draws its power-up values from the thread's context while it is built.
-    Verilated::threadContextp(ctx_.get());
-    ctx_->randReset(seed ? 2 : 0);
-    if (seed) ctx_->randSeed(int(seed & 0x7FFFFFFFu));
-    if (!trace.empty()) ctx_->traceEverOn(true);
-    top_ = std::make_unique<V>(ctx_.get(), "rbcvr_top");
-    if (!trace.empty()) {
-      fst_ = std::make_unique<VerilatedFstC>();
-      top_->trace(fst_.get(), 99);
-      fst_->open(trace.c_str());
-      if (!fst_->isOpen()) throw Error(trace + ": cannot open the FST trace for writing");
-    }
+  VerilatedCard(uint32_t seed, const std::string& trace) : h_("rbcvr_top", seed, trace, kHalfPeriod) {
     apply(CardIn{});
-    top_->clk_i = 0;
-    top_->rst_ni = 1;
-    top_->eval();
-  }
-  ~VerilatedCard() override {
-    if (fst_) fst_->close();
-    top_->final();
-    fst_.reset();
-    top_.reset();
-    if (Verilated::threadContextp() == ctx_.get()) Verilated::threadContextp(nullptr);
+    h_.settle();
   }
 
   CardOut out() const override {
-    const V& t = *top_;
+    const V& t = h_.top();
     CardOut o;
-    pci::Drive& d = o.bus;
-    d.ad = t.ad_o;
-    d.cbe = uint8_t(t.cbe_o);
-    d.par = t.par_o;
-    d.frame_n = t.frame_n_o;
-    d.irdy_n = t.irdy_n_o;
-    d.trdy_n = t.trdy_n_o;
-    d.devsel_n = t.devsel_n_o;
-    d.stop_n = t.stop_n_o;
-    d.perr_n = t.perr_n_o;
-    const struct {
-      bool on;
-      pci::Line line;
-    } oe[] = {{bool(t.ad_oe_o), pci::kAd},         {bool(t.cbe_oe_o), pci::kCbe},   {bool(t.par_oe_o), pci::kPar},
-              {bool(t.frame_oe_o), pci::kFrame},   {bool(t.irdy_oe_o), pci::kIrdy}, {bool(t.trdy_oe_o), pci::kTrdy},
-              {bool(t.devsel_oe_o), pci::kDevsel}, {bool(t.stop_oe_o), pci::kStop}, {bool(t.perr_oe_o), pci::kPerr}};
-    for (const auto& e : oe)
-      if (e.on) d.oe |= pci::line_bit(e.line);
+    o.bus = pci_outputs(t);
     o.req_n = t.req_n_o;
     o.sram_addr = uint16_t(t.sram_addr_o);
     o.sram_wdata = t.sram_wdata_o;
@@ -144,34 +105,24 @@ class VerilatedCard final : public Card {
     o.blk = t.dbg_blk_o;
     o.vu_err = uint8_t(t.dbg_vu_err_o);
     o.vu_idle = uint8_t(t.dbg_vu_idle_o);
+    o.inta = t.inta_oe_o;
     return o;
   }
 
   void tick(const CardIn& in) override {
     apply(in);
-    clock();
+    h_.clock();
   }
 
   void reset() override {
     apply(CardIn{});
-    top_->rst_ni = 0;
-    for (int i = 0; i < kResetEdges; ++i) clock();
-    top_->rst_ni = 1;
-    top_->eval();
+    h_.reset(kResetEdges);
   }
 
  private:
   void apply(const CardIn& in) {
-    V& t = *top_;
-    const pci::Signals& s = in.bus;
-    t.ad_i = s.ad;
-    t.cbe_i = s.cbe & 0xFu;
-    t.par_i = s.par;
-    t.frame_n_i = s.frame_n;
-    t.irdy_n_i = s.irdy_n;
-    t.trdy_n_i = s.trdy_n;
-    t.devsel_n_i = s.devsel_n;
-    t.stop_n_i = s.stop_n;
+    V& t = h_.top();
+    drive_pci_inputs(t, in.bus);
     t.idsel_i = in.idsel;
     t.gnt_n_i = in.gnt_n;
     t.sram_rdata_i = in.sram_rdata;
@@ -179,21 +130,7 @@ class VerilatedCard final : public Card {
     t.prom1_data_i = in.prom_data[1];
   }
 
-  void clock() {
-    V& t = *top_;
-    t.clk_i = 0;
-    t.eval();
-    if (fst_) fst_->dump(ctx_->time());
-    ctx_->timeInc(kHalfPeriod);
-    t.clk_i = 1;
-    t.eval();
-    if (fst_) fst_->dump(ctx_->time());
-    ctx_->timeInc(kHalfPeriod);
-  }
-
-  std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<V> top_;
-  std::unique_ptr<VerilatedFstC> fst_;
+  VerilatedHarness<V> h_;
 };
 
 // What a host transaction is for (bus-cycle accounting).
@@ -440,6 +377,12 @@ struct RtlSystem::Impl {
     for (int i = 0; i < clocks; ++i) step();
   }
 
+  // The host off the bus until the card asserts INTA# (step() ends a frame
+  // that never interrupts at its clock limit).
+  void wait_interrupt() {
+    while (!card->out().inta) step();
+  }
+
   void check_status(uint32_t st) const {
     if (st & (kStCardErrors | kStFillError | kStFillParity | kStVuError)) {
       std::ostringstream m;
@@ -455,6 +398,8 @@ struct RtlSystem::Impl {
     const pci::CardDriver::Enumeration e = b->driver->enumerate(kBar, opt.faults ? 8 : 64);
     if (!e.found || e.vendor != pci::card::kVendorId || e.device != pci::card::kDeviceId || e.bar != kBar)
       throw Error("rtl system: the card did not enumerate");
+    if (opt.interrupts && e.interrupt_pin != pci::card::kInterruptPinInta)
+      throw Error("rtl system: the card has no INTA# (interrupt pin " + std::to_string(e.interrupt_pin) + ")");
     if (b->driver->read32(pci::card::offset(pci::card::kControl, pci::card::kWordId)) != pci::card::kIdWord)
       throw Error("rtl system: the card's ID word is wrong");
     const uint32_t st = read_status();
@@ -550,7 +495,24 @@ struct RtlSystem::Impl {
     };
     std::vector<Read> reads;
     int gap = opt.poll_gap;
+    // With interrupts: every result and error interrupts; a free shadow set
+    // only while there are rays left to send (else it would interrupt for
+    // ever at the frame's end).
+    uint32_t mask = 0;
+    auto set_mask = [&](uint32_t m) {
+      if (!opt.interrupts || m == mask) return;
+      mask = m;
+      const size_t id = drv.set_interrupt_mask(m);
+      note(id, Purpose::kOther);
+    };
+    uint32_t all_results = 0, all_shadows = 0;
+    for (int u = 0; u < opt.vus; ++u) {
+      all_results |= card::int_result(u);
+      all_shadows |= card::int_shadow_free(u);
+    }
+    set_mask(all_results | card::kIntError | (next < n ? all_shadows : 0u));
     while (rays_done < n) {
+      if (opt.interrupts) wait_interrupt();
       const uint32_t st = read_status();
       check_status(st);
       reads.clear();
@@ -570,7 +532,9 @@ struct RtlSystem::Impl {
         ++next;
         last = id;
       }
+      if (next == n) set_mask(all_results | card::kIntError);
       if (!last) {
+        if (opt.interrupts) continue;  // a stale interrupt: INTA# follows STATUS a clock later
         idle(gap);
         gap = std::min(opt.poll_gap_max, std::max(1, 2 * gap));
         continue;

@@ -96,6 +96,10 @@ struct RtlSystemOptions {
   // ray running and one pending, so the host has a ray's time to react).
   int poll_gap = 4;
   int poll_gap_max = 256;
+  // true: the host waits for INTA# (INTMASK: results, free shadow sets while
+  // rays remain, errors) and reads STATUS once an interrupt; false: it polls
+  // STATUS with the gaps above.
+  bool interrupts = true;
   bool park_on_card = true;  // the arbiter parks the idle bus on the card
   // The host CPU's latency timer (0: 255, or 16 with faults). A short one
   // makes the host give the bus up to a waiting line fill sooner, at the

@@ -1,10 +1,8 @@
 // RtlVu: one VerilatedContext and one Vrbcvr_vu per instance.
 #include "sim/rtl/rtl_vu.hpp"
 
-#include <verilated.h>
-#include <verilated_fst_c.h>
-
 #include "Vrbcvr_vu.h"
+#include "sim/rtl/verilated_harness.hpp"
 
 namespace rbcvr::sim {
 
@@ -15,65 +13,28 @@ constexpr uint64_t kHalfPeriod = 5;  // trace time units per clock phase (10 a c
 }  // namespace
 
 struct RtlVu::Impl {
-  std::unique_ptr<VerilatedContext> ctx;
-  std::unique_ptr<Vrbcvr_vu> top;
-  std::unique_ptr<VerilatedFstC> fst;
+  VerilatedHarness<Vrbcvr_vu> h;
   uint64_t edges = 0;
 
-  explicit Impl(const Options& opt) : ctx(std::make_unique<VerilatedContext>()) {
-    // The model's constructor draws its initial values from the thread's
-    // context, so this context must be the thread's one while it is built.
-    Verilated::threadContextp(ctx.get());
-    ctx->randReset(opt.seed ? 2 : 0);
-    if (opt.seed) ctx->randSeed(int(opt.seed & 0x7FFFFFFFu));
-    if (!opt.trace_path.empty()) ctx->traceEverOn(true);
-    top = std::make_unique<Vrbcvr_vu>(ctx.get(), "rbcvr_vu");
-    if (!opt.trace_path.empty()) {
-      fst = std::make_unique<VerilatedFstC>();
-      top->trace(fst.get(), 99);
-      fst->open(opt.trace_path.c_str());
-    }
+  explicit Impl(const Options& opt) : h("rbcvr_vu", opt.seed, opt.trace_path, kHalfPeriod) {
     idle_inputs();
-    top->clk_i = 0;
-    top->rst_ni = 1;
-    top->eval();
-  }
-
-  ~Impl() {
-    if (fst) fst->close();
-    top->final();
-    fst.reset();
-    top.reset();
-    // Verilator keeps the thread's context as a bare pointer; leave none
-    // pointing at this one once it is gone (the default context takes over).
-    if (Verilated::threadContextp() == ctx.get()) Verilated::threadContextp(nullptr);
+    h.settle();
   }
 
   void idle_inputs() {
-    top->wr_valid_i = 0;
-    top->wr_addr_i = 0;
-    top->wr_data_i = 0;
-    top->req_ready_i = 0;
-    top->rsp_valid_i = 0;
-    top->rsp_data_i = 0;
-    top->prom_data_i = 0;
-    top->res_ready_i = 0;
+    Vrbcvr_vu& t = h.top();
+    t.wr_valid_i = 0;
+    t.wr_addr_i = 0;
+    t.wr_data_i = 0;
+    t.req_ready_i = 0;
+    t.rsp_valid_i = 0;
+    t.rsp_data_i = 0;
+    t.prom_data_i = 0;
+    t.res_ready_i = 0;
   }
 
-  void dump() {
-    if (fst) fst->dump(ctx->time());
-  }
-
-  // Clock low (inputs settle), then the rising edge.
   void clock() {
-    top->clk_i = 0;
-    top->eval();
-    dump();
-    ctx->timeInc(kHalfPeriod);
-    top->clk_i = 1;
-    top->eval();
-    dump();
-    ctx->timeInc(kHalfPeriod);
+    h.clock();
     ++edges;
   }
 };
@@ -89,19 +50,16 @@ RtlVu::RtlVu(RtlVu&&) noexcept = default;
 RtlVu& RtlVu::operator=(RtlVu&&) noexcept = default;
 
 void RtlVu::reset() {
-  Vrbcvr_vu& t = *impl_->top;
   impl_->idle_inputs();
   // The asynchronous reset acts on its falling edge; holding it across a
   // clock edge as well resets the unit whatever rst_ni's power-up value was.
-  t.rst_ni = 0;
-  impl_->clock();
-  t.rst_ni = 1;
-  t.clk_i = 0;
-  t.eval();
+  impl_->h.reset(1);
+  ++impl_->edges;
+  impl_->h.settle();
 }
 
 hls::VuOut RtlVu::out() const {
-  const Vrbcvr_vu& t = *impl_->top;
+  const Vrbcvr_vu& t = impl_->h.top();
   hls::VuOut o;
   o.shadow_free = t.shadow_free_o;
   o.idle = t.idle_o;
@@ -131,7 +89,7 @@ hls::VuOut RtlVu::out() const {
 }
 
 void RtlVu::tick(const hls::VuIn& in) {
-  Vrbcvr_vu& t = *impl_->top;
+  Vrbcvr_vu& t = impl_->h.top();
   t.wr_valid_i = in.wr_valid;
   t.wr_addr_i = uint8_t(in.wr_addr.to_uint());
   t.wr_data_i = in.wr_data.to_uint();

@@ -69,7 +69,7 @@ const Frame* get_frame(const std::string& name) {
 double ms(uint64_t clocks) { return double(clocks) * kPciClockNs * 1e-6; }
 
 // One frame through the RTL system from a cold cache. Args: frame, VUs,
-// poll_gap_max, the host's latency timer (0: 255), host memory's initial
+// poll_gap_max (0: the host waits for INTA#, no polling), the host's latency timer (0: 255), host memory's initial
 // latency (8: the paper's 450 ns line fill), hit-under-miss (1) or the
 // simple cache controller (0).
 void BM_RtlSystem(benchmark::State& state) {
@@ -78,12 +78,14 @@ void BM_RtlSystem(benchmark::State& state) {
   const int vus = int(state.range(1));
   sim::RtlSystemOptions opt;
   opt.vus = vus;
-  opt.poll_gap_max = int(state.range(2));
+  opt.interrupts = state.range(2) == 0;
+  if (!opt.interrupts) opt.poll_gap_max = int(state.range(2));
   opt.host_latency_timer = int(state.range(3));
   opt.memory_first_trdy = int(state.range(4));
   opt.hit_under_miss = state.range(5) != 0;
   state.SetLabel(std::string(kFrames[state.range(0)]) + (vus == 1 ? " 1 VU" : " 2 VUs") +
-                 (vus == 2 && opt.hit_under_miss ? " hit-under-miss" : ""));
+                 (vus == 2 && opt.hit_under_miss ? " hit-under-miss" : "") +
+                 (opt.interrupts ? "" : " polling"));
   sim::RtlSystemStats st;
   double wall = 0;
   for (auto _ : state) {
@@ -147,14 +149,16 @@ void BM_Models(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_RtlSystem)
-    ->ArgsProduct({{0, 1}, {1, 2}, {256}, {0}, {8}, {0}})
-    ->Args({0, 2, 256, 0, 8, 1})
+    ->ArgsProduct({{0, 1}, {1, 2}, {0}, {0}, {8}, {0}})
+    ->Args({0, 2, 0, 0, 8, 1})
+    ->Args({1, 2, 0, 0, 8, 1})
+    ->Args({1, 1, 256, 0, 8, 0})
+    ->Args({1, 2, 256, 0, 8, 0})
     ->Args({1, 2, 256, 0, 8, 1})
     ->Args({1, 2, 16, 0, 8, 0})
-    ->Args({1, 2, 64, 0, 8, 0})
-    ->Args({1, 2, 256, 8, 8, 0})
-    ->Args({1, 2, 256, 0, 5, 0})
-    ->Args({1, 2, 256, 0, 5, 1})
+    ->Args({1, 2, 0, 8, 8, 0})
+    ->Args({1, 2, 0, 0, 5, 0})
+    ->Args({1, 2, 0, 0, 5, 1})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

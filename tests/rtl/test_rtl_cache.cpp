@@ -79,6 +79,7 @@ class CacheBench {
   bool fail_next_fill = false;  // the next fill ends in fill_err
   bool perr_next_fill = false;  // the next fill's word 1 has bad parity (fill_perr a clock later)
   int next_delay = -1;          // >= 0: the next fill's delay, instead of a random one
+  bool clear_errors_next = false;  // the next clock carries the host's err_clear pulse
   uint64_t fills = 0;
   bool fill_active() const { return active_; }
   uint32_t fill_line() const { return line_; }
@@ -94,6 +95,8 @@ class CacheBench {
     t.req_vu_i = vu;
     t.mdrp_i = pack_mdrp(mdrp);
     t.invalidate_i = invalidate;
+    t.err_clear_i = clear_errors_next;
+    clear_errors_next = false;
     t.sram_rdata_i = sram_[t.sram_addr_o];
     t.fill_valid_i = valid_;
     t.fill_idx_i = idx_;
@@ -122,6 +125,7 @@ class CacheBench {
     V& t = *m_;
     t.req_valid_i = 0;
     t.invalidate_i = 0;
+    t.err_clear_i = 0;
     t.fill_valid_i = t.fill_done_i = t.fill_err_i = t.fill_perr_i = 0;
     t.sram_rdata_i = 0;
     t.mdrp_i = 0;
@@ -357,7 +361,13 @@ TEST(RtlCache, AFillErrorAnswersAnEmptyElementAndDoesNotHang) {
   EXPECT_FALSE(again.hit);
   EXPECT_EQ(again.data, memory_word(line_of({3, 4, 5}), 1));
   EXPECT_TRUE(request(b, {3, 4, 5}, 2, false).hit);
-  EXPECT_TRUE(b.m().fill_err_o) << "until the next volume";
+  EXPECT_TRUE(b.m().fill_err_o) << "until the host clears it or loads a new volume";
+  b.clear_errors_next = true;
+  b.idle(1);
+  EXPECT_FALSE(b.m().fill_err_o) << "CONTROL bit 1 (err_clear) clears it";
+  b.fail_next_fill = true;
+  EXPECT_EQ(request(b, {9, 4, 5}, 0, false).data, 0u);
+  EXPECT_TRUE(b.m().fill_err_o);
   b.step(false, 0, {}, 0, false, true);
   b.idle(kLines + 4);
   EXPECT_FALSE(b.m().fill_err_o) << "an invalidate (a new volume) clears it";
@@ -373,6 +383,9 @@ TEST(RtlCache, AParityErrorInAFillInvalidatesTheLine) {
   EXPECT_TRUE(b.m().perr_o) << "sticky, for the host's STATUS";
   EXPECT_FALSE(request(b, {6, 7, 8}, 0, false).hit) << "the line was cleared: filled again";
   EXPECT_TRUE(request(b, {6, 7, 8}, 1, false).hit);
+  b.clear_errors_next = true;
+  b.idle(1);
+  EXPECT_FALSE(b.m().perr_o) << "CONTROL bit 1 (err_clear) clears it";
 }
 
 // Two requesters on the hit-under-miss controller, as the card's two VUs:

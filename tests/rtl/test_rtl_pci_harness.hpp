@@ -205,6 +205,7 @@ class PciBench {
   CardDriver driver;
   uint64_t clock = 0;
   uint8_t top_status = 0;
+  bool top_error = false;
   std::vector<Clock> trace_log;
   std::function<void(const Signals&, const sim::PciUnitOut&)> observe;
 
@@ -227,6 +228,7 @@ class PciBench {
     in.vu_res_valid = vu.res_valid();
     in.vu_res_word = vu.res_word(uo.vu_res_sel);
     in.top_status = top_status;
+    in.top_error = top_error;
     cpu.tick(s, gnt_cpu);
     mem.tick(s);
     arb.tick({cpu.req_n(), uo.req_n}, s);

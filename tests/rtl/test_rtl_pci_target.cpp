@@ -71,7 +71,7 @@ TEST(RtlPciTarget, EnumeratesLikeACard) {
   EXPECT_EQ(cmd & 0xFFFFu, card::kCmdMemory | card::kCmdBusMaster | card::kCmdParityResponse);
   EXPECT_EQ(cmd & (3u << 25), card::kStDevselMedium);
   EXPECT_EQ(b.driver.config_read(card::kCfgMisc), 64u << 8);  // latency timer, header type 0
-  EXPECT_EQ(b.driver.config_read(card::kCfgInterrupt) >> 8 & 0xFFu, 0u);  // interrupt pin: none
+  EXPECT_EQ(b.driver.config_read(card::kCfgInterrupt) >> 8 & 0xFFu, card::kInterruptPinInta);  // interrupt pin: INTA#
   EXPECT_EQ(b.driver.config_read(5), 0u);  // BAR1: not implemented
   EXPECT_EQ(b.driver.config_read(20), 0u);
   // The byte enables count: a write of byte 0 only leaves the BAR's upper bits.
@@ -298,16 +298,22 @@ TEST(RtlPciTarget, StatusAndControl) {
   EXPECT_EQ(st & card::st_result_valid(1), card::st_result_valid(1));
   EXPECT_EQ(st & card::st_shadow_free(0), 0u) << "VU0's shadow set is busy after its START";
   // MDRP and the cache invalidate pulse.
-  int pulses = 0;
+  int pulses = 0, clears = 0;
   uint32_t mdrp = 0;
   b.observe = [&](const Signals&, const sim::PciUnitOut& o) {
     pulses += o.cache_invalidate;
+    clears += o.err_clear;
     mdrp = o.mdrp;
   };
   b.driver.write32(card::offset(card::kControl, card::kWordMdrp), 0x1FFFFFu | 0xFF000000u);
   b.driver.write32(card::offset(card::kControl, card::kWordControl), card::kCtlInvalidate);
   b.run(3);
   EXPECT_EQ(pulses, 1);
+  EXPECT_EQ(clears, 0) << "bit 0 alone does not clear the sticky bits";
+  b.driver.write32(card::offset(card::kControl, card::kWordControl), card::kCtlClearErrors);
+  b.run(3);
+  EXPECT_EQ(pulses, 1);
+  EXPECT_EQ(clears, 1) << "bit 1: one err_clear pulse for the cache controller";
   EXPECT_EQ(mdrp, 0x1FFFFFu);
   EXPECT_EQ(b.driver.read32(card::offset(card::kControl, card::kWordMdrp)), 0x1FFFFFu);
   EXPECT_EQ(b.driver.read32(card::offset(card::kControl, card::kWordId)), card::kIdWord);
@@ -478,6 +484,69 @@ TEST(RtlPciTarget, ResetLeavesTheBusAlone) {
     differ += u.out().mdrp != 0;
   }
   EXPECT_GT(differ, 0);
+}
+
+// INTA#: the header says INTA#, INTMASK selects the conditions, the level
+// follows them a clock later, command bit 10 masks the pin but not status
+// bit 3.
+TEST(RtlPciTarget, InterruptFollowsTheMaskedConditions) {
+  PciBench b(default_options(9));
+  const auto e = b.enumerate();
+  EXPECT_EQ(e.interrupt_pin, card::kInterruptPinInta);
+  bool inta = false;
+  b.observe = [&](const Signals&, const sim::PciUnitOut& o) { inta = o.inta; };
+  b.run(4);
+  EXPECT_FALSE(inta) << "INTMASK is 0 after reset: no interrupt although both shadow sets are free";
+  EXPECT_EQ(b.driver.read32(card::offset(card::kControl, card::kWordIntMask)), 0u);
+
+  // A free shadow set interrupts once its bit is set; a ray makes it busy.
+  b.vu.busy_clocks = 400;
+  b.wait(b.driver.set_interrupt_mask(card::int_shadow_free(0)));
+  b.run(3);
+  EXPECT_TRUE(inta);
+  EXPECT_TRUE(b.driver.config_read(card::kCfgCommand) & card::kStInterrupt);
+  b.wait(b.driver.send_ray(0, sample_ray(1), 1, 3));
+  b.run(3);
+  EXPECT_FALSE(inta) << "VU0's shadow set is busy after its START";
+
+  // A result interrupts until the host's read pops it.
+  b.wait(b.driver.set_interrupt_mask(card::int_result(1)));
+  b.run(3);
+  EXPECT_FALSE(inta);
+  b.vu.results[1].push_back({1, 2, 3, 4, 5, 6, 7, 8});
+  b.run(3);
+  EXPECT_TRUE(inta);
+  const size_t r = b.driver.read_result(1, 0);
+  b.wait(r);
+  b.run(3);
+  EXPECT_FALSE(inta) << "the pop ends the condition";
+  EXPECT_EQ(b.driver.result(r).id, 1u);
+
+  // Interrupt disable (command bit 10) releases the pin; status bit 3 still says it.
+  b.vu.results[1].push_back({9, 2, 3, 4, 5, 6, 7, 8});
+  b.run(3);
+  EXPECT_TRUE(inta);
+  const uint32_t cmd = card::kCmdMemory | card::kCmdBusMaster | card::kCmdParityResponse;
+  b.driver.config_write(card::kCfgCommand, cmd | card::kCmdInterruptDisable, 0xC);
+  b.run(2);
+  EXPECT_FALSE(inta);
+  EXPECT_TRUE(b.driver.config_read(card::kCfgCommand) & card::kStInterrupt);
+  b.driver.config_write(card::kCfgCommand, cmd, 0xC);
+  b.run(2);
+  EXPECT_TRUE(inta);
+  b.wait(b.driver.read_result(1, 0));
+
+  // An error outside the unit interrupts with bit 4 only.
+  b.top_error = true;
+  b.run(3);
+  EXPECT_FALSE(inta);
+  b.wait(b.driver.set_interrupt_mask(card::kIntError));
+  b.run(3);
+  EXPECT_TRUE(inta);
+  b.top_error = false;
+  b.run(3);
+  EXPECT_FALSE(inta);
+  EXPECT_MONITOR_CLEAN(b);
 }
 
 }  // namespace

@@ -113,6 +113,27 @@ TEST(RtlSystem, FramesInARowKeepTheCacheAndGiveTheSameResults) {
   EXPECT_EQ(c.misses, a.misses);
 }
 
+// The host that waits for INTA# and the host that polls STATUS give the same
+// results; the interrupt-driven one reads STATUS about once an event, so it
+// spends fewer bus clocks on it.
+TEST(RtlSystem, InterruptsAndPollingGiveTheSameResults) {
+  const Frame f = load_frame("mixed", false);
+  sim::RtlSystemStats st[2];
+  for (int poll = 0; poll < 2; ++poll) {
+    sim::RtlSystemOptions opt;
+    opt.interrupts = poll == 0;
+    opt.seed = 5;
+    sim::RtlSystem sys(opt);
+    sys.load_volume(f.img);
+    std::vector<RayResult> got;
+    st[poll] = sys.run_frame(weight_table().data(), f.tv.frame, f.tv.rays, got);
+    ASSERT_TRUE(st[poll].finished);
+    EXPECT_EQ(pack_results(got), f.results_bin) << (poll ? "polling" : "interrupts");
+  }
+  EXPECT_LT(st[0].bus.polls, st[1].bus.polls);
+  EXPECT_LE(st[0].bus.polls, 5 * (2 * f.tv.rays.size() + 8)) << "about one STATUS read (5 clocks) an event";
+}
+
 TEST(RtlSystem, EveryRayGoesToTheVusInTurnAndComesBackOnce) {
   // Ray ids are the issue index here, so an extra, lost or repeated ray
   // would show as a wrong id at its index.
