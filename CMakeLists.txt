@@ -80,6 +80,19 @@ target_link_libraries(rbcvr_render PUBLIC glm::glm)
 rbcvr_layer(ref        DIR host_sw/ref      DEPS render vu tables formats common)
 rbcvr_layer(perf       DIR host_sw/perf     DEPS render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
 rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+# host_sw/scale: the MPI layer (issue 14, docs/scale.md): the world of ranks,
+# the dynamic work queue, a frame's blocks over ranks. Optional: without MPI
+# it is a one-process stub of the same interface.
+find_package(MPI COMPONENTS CXX QUIET)
+option(RBCVR_MPI "Build the MPI layer with MPI when it is found (off: one process always)" ON)
+rbcvr_layer(scale      DIR host_sw/scale    DEPS vu tables formats common)
+if(RBCVR_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(rbcvr_scale PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(rbcvr_scale PRIVATE RBCVR_HAVE_MPI=1)
+  set(RBCVR_HAVE_MPI ON)
+else()
+  set(RBCVR_HAVE_MPI OFF)
+endif()
 # hls/: the synthesizable unit; it links nothing and includes only hls/.
 rbcvr_layer(hls        DIR hls)
 # hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.
@@ -111,7 +124,7 @@ endif()
 # that registers itself, compiled straight into the executable.
 file(GLOB RBCVR_CLI_SOURCES CONFIGURE_DEPENDS host_sw/cli/*.cpp)
 add_executable(rbcvr ${RBCVR_CLI_SOURCES})
-target_link_libraries(rbcvr PRIVATE rbcvr_sim rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study CLI11::CLI11
+target_link_libraries(rbcvr PRIVATE rbcvr_sim rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET rbcvr_rtl)
   target_link_libraries(rbcvr PRIVATE rbcvr_rtl)
