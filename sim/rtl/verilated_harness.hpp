@@ -1,0 +1,126 @@
+// The Verilator set-up every RTL wrapper of sim/rtl shares: one
+// VerilatedContext per model, randomised power-up values when seeded
+// (randReset(2), so reset bugs show), an optional FST trace, and the clock.
+// Included only by sim/rtl's .cpp files: the wrappers' headers stay free of
+// Verilated types (pImpl), so no caller sees this.
+#pragma once
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "host_sw/common/error.hpp"
+#include "sim/pci/pci_signals.hpp"
+
+namespace rbcvr::sim {
+
+// V is a verilated model with clk_i and rst_ni.
+template <class V>
+class VerilatedHarness {
+ public:
+  // half_period: trace time units per clock phase.
+  VerilatedHarness(const char* name, uint32_t seed, const std::string& trace_path, uint64_t half_period)
+      : ctx_(std::make_unique<VerilatedContext>()), half_period_(half_period) {
+    // The model's constructor draws its initial values from the thread's
+    // context, so this context must be the thread's one while it is built.
+    Verilated::threadContextp(ctx_.get());
+    ctx_->randReset(seed ? 2 : 0);
+    if (seed) ctx_->randSeed(int(seed & 0x7FFFFFFFu));
+    if (!trace_path.empty()) ctx_->traceEverOn(true);
+    top_ = std::make_unique<V>(ctx_.get(), name);
+    if (!trace_path.empty()) {
+      fst_ = std::make_unique<VerilatedFstC>();
+      top_->trace(fst_.get(), 99);
+      fst_->open(trace_path.c_str());
+      if (!fst_->isOpen()) throw Error(trace_path + ": cannot open the FST trace for writing");
+    }
+  }
+  ~VerilatedHarness() {
+    if (fst_) fst_->close();
+    top_->final();
+    fst_.reset();
+    top_.reset();
+    // Verilator keeps the thread's context as a bare pointer; leave none
+    // pointing at this one once it is gone (the default context takes over).
+    if (Verilated::threadContextp() == ctx_.get()) Verilated::threadContextp(nullptr);
+  }
+  VerilatedHarness(const VerilatedHarness&) = delete;
+  VerilatedHarness& operator=(const VerilatedHarness&) = delete;
+
+  V& top() { return *top_; }
+  const V& top() const { return *top_; }
+
+  // Clock low, reset released, settled: call once the inputs are idle.
+  void settle() {
+    top_->clk_i = 0;
+    top_->rst_ni = 1;
+    top_->eval();
+  }
+
+  // One clock period: the falling then the rising edge, each dumped.
+  void clock() {
+    top_->clk_i = 0;
+    top_->eval();
+    if (fst_) fst_->dump(ctx_->time());
+    ctx_->timeInc(half_period_);
+    top_->clk_i = 1;
+    top_->eval();
+    if (fst_) fst_->dump(ctx_->time());
+    ctx_->timeInc(half_period_);
+  }
+
+  // rst_ni low across `edges` clocks (the caller has made the inputs idle).
+  void reset(int edges) {
+    top_->rst_ni = 0;
+    for (int i = 0; i < edges; ++i) clock();
+    top_->rst_ni = 1;
+    top_->eval();
+  }
+
+ private:
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<V> top_;
+  std::unique_ptr<VerilatedFstC> fst_;
+  uint64_t half_period_;
+};
+
+// The PCI pins of a verilated unit or card (ad_i/ad_o/ad_oe_o, ...), one
+// mapping for every model that has them.
+template <class V>
+void drive_pci_inputs(V& t, const pci::Signals& s) {
+  t.ad_i = s.ad;
+  t.cbe_i = s.cbe & 0xFu;
+  t.par_i = s.par;
+  t.frame_n_i = s.frame_n;
+  t.irdy_n_i = s.irdy_n;
+  t.trdy_n_i = s.trdy_n;
+  t.devsel_n_i = s.devsel_n;
+  t.stop_n_i = s.stop_n;
+}
+
+template <class V>
+pci::Drive pci_outputs(const V& t) {
+  pci::Drive d;
+  d.ad = t.ad_o;
+  d.cbe = uint8_t(t.cbe_o);
+  d.par = t.par_o;
+  d.frame_n = t.frame_n_o;
+  d.irdy_n = t.irdy_n_o;
+  d.trdy_n = t.trdy_n_o;
+  d.devsel_n = t.devsel_n_o;
+  d.stop_n = t.stop_n_o;
+  d.perr_n = t.perr_n_o;
+  const struct {
+    bool on;
+    pci::Line line;
+  } oe[] = {{bool(t.ad_oe_o), pci::kAd},         {bool(t.cbe_oe_o), pci::kCbe},   {bool(t.par_oe_o), pci::kPar},
+            {bool(t.frame_oe_o), pci::kFrame},   {bool(t.irdy_oe_o), pci::kIrdy}, {bool(t.trdy_oe_o), pci::kTrdy},
+            {bool(t.devsel_oe_o), pci::kDevsel}, {bool(t.stop_oe_o), pci::kStop}, {bool(t.perr_oe_o), pci::kPerr}};
+  for (const auto& e : oe)
+    if (e.on) d.oe |= pci::line_bit(e.line);
+  return d;
+}
+
+}  // namespace rbcvr::sim
