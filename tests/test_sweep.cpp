@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "host_sw/common/error.hpp"
 #include "host_sw/study/sweep.hpp"
 #include "host_sw/vu/vu_backend.hpp"
 #include "tests/support.hpp"
@@ -79,6 +80,91 @@ TEST_F(SweepFixture, RecordsRoundTripAndKeysDiffer) {
   c.encoder = "interp";
   EXPECT_NE(point_key(r.scene, c), r.key);
   EXPECT_THROW(point_from_json("{\"key\": 1}"), std::exception);
+}
+
+TEST_F(SweepFixture, OffsetBitsModelCostsLessWithMoreBits) {
+  // Study-only PROM model: ref at b offset bits against exact ref; golden itself never changes.
+  SweepConfig c = tiny();
+  const PointResult exact = run(c);
+  EXPECT_EQ(exact.quant_psnr, 0);
+  double last = 0;
+  for (int b : {3, 4, 5}) {
+    c.offset_bits = b;
+    const PointResult p = run(c);
+    EXPECT_EQ(p.raypoints, exact.raypoints);
+    EXPECT_GT(p.quant_psnr, last) << b << " bits";
+    last = p.quant_psnr;
+  }
+  c.offset_bits = 0;
+  c.weight_bits = 4;
+  const PointResult w4 = run(c);
+  c.weight_bits = 8;
+  EXPECT_GT(run(c).quant_psnr, w4.quant_psnr);
+  c.offset_bits = 9;
+  EXPECT_THROW(run(c), Error);
+}
+
+TEST_F(SweepFixture, ClippingToTheDataBoxKeepsTheFrameAndSavesRaypoints) {
+  SweepConfig c = tiny();
+  c.rmax = 0;
+  const PointResult plain = run(c);
+  c.clip = true;
+  const PointResult clipped = run(c);
+  EXPECT_EQ(clipped.psnr, plain.psnr);
+  EXPECT_EQ(clipped.ssim, plain.ssim);
+  EXPECT_EQ(clipped.raypoints_unclipped, plain.raypoints);
+  EXPECT_LT(clipped.raypoints, plain.raypoints);
+  EXPECT_LT(clipped.modeled_ns, plain.modeled_ns);
+}
+
+TEST_F(SweepFixture, ClockedSystemModelGivesASecondTimeAndTheSameResults) {
+  SweepConfig c = tiny();
+  c.size = 16;
+  c.clocked = true;
+  for (int vus : {1, 2}) {
+    c.vus = vus;
+    const PointResult p = run(c);
+    EXPECT_TRUE(p.clocked_same) << vus << " VUs";
+    EXPECT_GT(p.clocked_ns, 0) << vus << " VUs";
+    EXPECT_GT(p.clocked_hit_ratio, 0);
+  }
+}
+
+TEST(SweepTruth, AnalyticTruthOnTheSameGridAgreesWithRefAndFinerDiffers) {
+  SceneSpec s;
+  s.name = "ml";
+  s.source = "synthetic:marschner-lobb:24";
+  s.truth = "analytic";
+  auto golden = make_backend("golden", BackendOptions{});
+  SweepConfig c;
+  c.size = 32;
+  c.truth = true;
+  s.truth_scale = 1;  // the same grid: only Gaussian-vs-binomial smoothing and 8-bit density differ
+  PreparedScene same(s, 1);
+  const PointResult one = run_point(same, c, *golden, 1);
+  EXPECT_GT(one.truth_psnr_ref, 35);
+  s.truth_scale = 3;
+  PreparedScene fine(s, 1);
+  const PointResult three = run_point(fine, c, *golden, 1);
+  EXPECT_LT(three.truth_psnr_ref, one.truth_psnr_ref);
+  EXPECT_GT(three.truth_psnr_golden, 10);
+  s.source = "synthetic:spheres:16";
+  PreparedScene none(s, 1);
+  EXPECT_THROW(run_point(none, c, *golden, 1), Error);
+}
+
+TEST(SweepVariants, RampAndSmoothingRepreprocessTheScene) {
+  SceneSpec s;
+  s.name = "ml";
+  s.source = "synthetic:marschner-lobb:24";
+  PreparedScene p(s, 1);
+  const ShadedScene& base = p.scene();
+  const ShadedScene& sharp = p.scene(0, 0);
+  const ShadedScene& smooth = p.scene(-1, 14);
+  EXPECT_NE(base.intensity.data, sharp.intensity.data);
+  EXPECT_NE(base.intensity.data, smooth.intensity.data);
+  EXPECT_EQ(&base, &p.scene(-1, 0));  // cached
+  EXPECT_THROW(p.scene(-1, 3), Error);  // odd order
 }
 
 TEST(SweepCli, ResumesAndRecordsTheCommandOfEachPoint) {

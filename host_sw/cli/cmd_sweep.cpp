@@ -10,8 +10,10 @@
 
 #include "host_sw/cli/command.hpp"
 #include "host_sw/cli/options.hpp"
+#include "host_sw/cli/sweep_ranks.hpp"
 #include "host_sw/common/error.hpp"
 #include "host_sw/perf/cache_model.hpp"
+#include "host_sw/scale/world.hpp"
 #include "host_sw/study/sweep.hpp"
 
 namespace rbcvr::cli {
@@ -21,8 +23,9 @@ struct SweepArgs {
   std::string suite = "tests/data/suite/suite.json", scenes, out;
   std::string encoder = "btc", rmax = "3", step = "0.95", cue = "on", cache = "manhattan", lines = "384",
               block = "8", vus = "1";
+  std::string offset_bits = "0", weight_bits = "0", ramp = "scene", smooth = "0", clip = "off";
   int size = 128, landing = -1, threads = 0;
-  bool ref_offsets_4bit = false, ref_cue_8bit = false;
+  bool ref_offsets_4bit = false, ref_cue_8bit = false, clocked = false, truth = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -50,9 +53,43 @@ double to_double(const std::string& flag, const std::string& v) {
   return x;
 }
 
+int in_range(const std::string& flag, const std::string& v, int lo, int hi) {
+  const int x = to_int(flag, v);
+  if (x < lo || x > hi) throw Error(flag + " " + v + " out of range " + std::to_string(lo) + ".." + std::to_string(hi));
+  return x;
+}
+
+// The study-only axes (PROM precision, preprocessing, clipping), each value checked.
+struct ExtraAxis {
+  int offset_bits, weight_bits, ramp, smooth;
+  bool clip;
+};
+std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
+  std::vector<ExtraAxis> out;
+  const std::string offsets = a.ref_offsets_4bit ? "4" : a.offset_bits;
+  for (const auto& ob : split(offsets))
+    for (const auto& wb : split(a.weight_bits))
+      for (const auto& ra : split(a.ramp))
+        for (const auto& sm : split(a.smooth))
+          for (const auto& cl : split(a.clip)) {
+            ExtraAxis e{};
+            e.offset_bits = in_range("--offset-bits", ob, 0, 8);
+            e.weight_bits = in_range("--weight-bits", wb, 0, 16);
+            e.ramp = ra == "scene" ? -1 : in_range("--ramp", ra, 0, 255);
+            e.smooth = in_range("--smooth", sm, 0, 14);
+            if (e.smooth != 0 && (e.smooth < 2 || e.smooth % 2))
+              throw Error("--smooth " + sm + " is not 0 (the default) or even in 2..14");
+            if (cl != "on" && cl != "off") throw Error("--clip '" + cl + "' is not on or off");
+            e.clip = cl == "on";
+            out.push_back(e);
+          }
+  return out;
+}
+
 // The grid in a fixed order, every value checked before any work.
 std::vector<SweepConfig> grid(const SweepArgs& a) {
   std::vector<SweepConfig> out;
+  const std::vector<ExtraAxis> extras = extra_axes(a);
   for (const auto& enc : split(a.encoder)) {
     parse_encoder(enc);
     for (const auto& r : split(a.rmax))
@@ -61,7 +98,8 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
           for (const auto& ca : split(a.cache))
             for (const auto& li : split(a.lines))
               for (const auto& bl : split(a.block))
-                for (const auto& vu : split(a.vus)) {
+                for (const auto& vu : split(a.vus))
+                  for (const ExtraAxis& e : extras) {
                   SweepConfig c;
                   c.encoder = enc;
                   c.rmax = to_int("--rmax", r);
@@ -76,8 +114,14 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
                   c.vus = to_int("--vus", vu);
                   c.size = a.size;
                   c.landing = a.landing;
-                  c.ref_offsets_4bit = a.ref_offsets_4bit;
                   c.ref_cue_8bit = a.ref_cue_8bit;
+                  c.offset_bits = e.offset_bits;
+                  c.weight_bits = e.weight_bits;
+                  c.ramp = e.ramp;
+                  c.smooth = e.smooth;
+                  c.clip = e.clip;
+                  c.clocked = a.clocked;
+                  c.truth = a.truth;
                   out.push_back(c);
                 }
   }
@@ -102,6 +146,8 @@ int run_sweep(const SweepArgs& a) {
   const std::vector<SweepConfig> configs = grid(a);
   std::set<std::string> done;
   for (const PointResult& p : read_points(a.out)) done.insert(p.key);
+  // Under mpirun: the same points over the ranks, the same file (docs/scale.md).
+  if (scale::size() > 1) return sweep_over_ranks(a.suite, a.out, scenes, configs, done, a.threads);
   std::ofstream out(a.out, std::ios::app);
   if (!out) throw Error("cannot write " + a.out);
   BackendOptions bo;
@@ -147,7 +193,22 @@ const Registration reg(
       sub.add_option("--vus", a->vus, "Visualization Units: 1, 2 or 1,2")->capture_default_str();
       sub.add_option("--size", a->size, "rays per side")->check(CLI::Range(8, 1024))->capture_default_str();
       add_landing_run(sub, a->landing);
-      sub.add_flag("--ref-offsets-4bit", a->ref_offsets_4bit, "error budget: ref snaps offsets to the PROM's 4 bits");
+      sub.add_flag("--ref-offsets-4bit", a->ref_offsets_4bit, "error budget: ref snaps offsets to the PROM's 4 bits "
+                   "(= --offset-bits 4)");
+      sub.add_option("--offset-bits", a->offset_bits,
+                     "study-only PROM model: ref snaps offsets to b bits (0 = exact; golden stays 4), e.g. 3,4,5")
+          ->capture_default_str();
+      sub.add_option("--weight-bits", a->weight_bits,
+                     "study-only PROM model: ref rounds compound weights to w bits (0 = exact; golden stays 8)")
+          ->capture_default_str();
+      sub.add_option("--ramp", a->ramp, "opacity ramp width of every material, or 'scene' (its spec)")
+          ->capture_default_str();
+      sub.add_option("--smooth", a->smooth, "binomial smoothing order before the gradient (0 = default 6; even 2..14)")
+          ->capture_default_str();
+      sub.add_option("--clip", a->clip, "rays clipped to the bounding box of non-empty data: on, off, or off,on")
+          ->capture_default_str();
+      sub.add_flag("--clocked", a->clocked, "also run the clocked system model (hls-system) for a second modeled time");
+      sub.add_flag("--truth", a->truth, "also measure golden and ref against the scene's analytic truth");
       sub.add_flag("--ref-cue-8bit", a->ref_cue_8bit, "error budget: ref quantises the depth cue as golden does");
       add_threads(sub, a->threads);
       return [a] { return run_sweep(*a); };

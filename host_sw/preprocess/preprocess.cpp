@@ -44,6 +44,7 @@ Preprocessed preprocess(const std::string& source, const PreprocessOptions& opt)
   ShadingOptions sh;
   sh.lights = opt.lights;
   sh.ambient = opt.ambient;
+  sh.smooth_order = opt.smooth_order;
   sh.threads = opt.threads;
   (void)light_directions(sh);
   if (!(opt.window_lo_pct >= 0 && opt.window_hi_pct <= 100 && opt.window_lo_pct < opt.window_hi_pct))

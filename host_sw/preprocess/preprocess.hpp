@@ -22,6 +22,7 @@ struct PreprocessOptions {
   bool resample = false;     // allow (and perform) downsampling of axes over 256
   int lights = 6;            // directional lights at infinity
   double ambient = 0.15;     // ambient term of the shading
+  int smooth_order = 6;      // binomial smoothing before the gradient (shade.hpp kSmoothOrder; a sweep axis)
   int threads = 0;           // 0 = all cores; results do not depend on it
   InputLimits limits;        // resource budget of each input volume (--max-voxels)
 };

@@ -7,7 +7,7 @@
 
 namespace rbcvr {
 
-RefSample ref_sample(const ShadedScene& scene, double x, double y, double z) {
+RefSample ref_sample(const ShadedScene& scene, double x, double y, double z, int weight_bits) {
   const Volume8& v = scene.intensity;
   const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
   const int i = int(fx), j = int(fy), k = int(fz);
@@ -19,7 +19,9 @@ RefSample ref_sample(const ShadedScene& scene, double x, double y, double z) {
     const uint8_t value = v.at(i + ax, j + ay, k + az);
     if (value == 0) continue;
     const double wx = ax ? a : 1 - a, wy = ay ? b : 1 - b, wz = az ? g : 1 - g;
-    s.c += value * wx * wy * wz;
+    double w = wx * wy * wz;
+    if (weight_bits > 0) w = std::round(std::ldexp(w, weight_bits)) / std::ldexp(1.0, weight_bits);
+    s.c += value * w;
     s.empty = false;
     // The material is a per-voxel property, so the raypoint takes the tag of
     // the nearest voxel that holds something: an empty voxel has no material
@@ -35,10 +37,10 @@ RefSample ref_sample(const ShadedScene& scene, double x, double y, double z) {
 }
 
 namespace {
-// The centre of the 4-bit interval holding the fraction of u (DESIGN.md section 7).
-double snap_offset(double u) {
-  const double cell = std::floor(u);
-  return cell + (std::floor((u - cell) * 16) + 0.5) / 16;
+// The centre of the `bits`-bit interval holding the fraction of u (DESIGN.md section 7: 4 bits).
+double snap_offset(double u, int bits = 4) {
+  const double cell = std::floor(u), n = std::ldexp(1.0, bits);
+  return cell + (std::floor((u - cell) * n) + 0.5) / n;
 }
 }  // namespace
 
@@ -52,12 +54,12 @@ RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& f, const RayPa
     // The same sample grid as golden's fixed point, without its quantisation:
     // golden's skips land on this grid too (DESIGN.md section 8).
     double px = (x0 + k * dx) * inv, py = (y0 + k * dy) * inv, pz = (z0 + k * dz) * inv;
-    if (opt.offsets_4bit) {
-      px = snap_offset(px);
-      py = snap_offset(py);
-      pz = snap_offset(pz);
+    if (const int bits = opt.offset_bits > 0 ? opt.offset_bits : opt.offsets_4bit ? 4 : 0; bits > 0) {
+      px = snap_offset(px, bits);
+      py = snap_offset(py, bits);
+      pz = snap_offset(pz, bits);
     }
-    const RefSample s = ref_sample(scene, px, py, pz);
+    const RefSample s = ref_sample(scene, px, py, pz, opt.weight_bits);
     ++out.count.visited;
     if (s.empty) {
       ++out.count.empty;

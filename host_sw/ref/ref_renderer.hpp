@@ -28,13 +28,18 @@ struct RefSample {
   int material = 0;   // tag of the nearest non-empty corner
   bool empty = true;  // all 8 corners are 0 (the cell holds nothing)
 };
-RefSample ref_sample(const ShadedScene& scene, double x, double y, double z);
+// weight_bits > 0 rounds each of the 8 compound weights to that many fraction bits (study only).
+RefSample ref_sample(const ShadedScene& scene, double x, double y, double z, int weight_bits = 0);
 
 // Knobs that put one of golden's approximations back into ref, one at a time,
 // so docs/accuracy.md can say which of them limits the image. All off = ref.
 struct RefOptions {
   bool offsets_4bit = false;  // cell offsets snapped to the centre of their 4-bit interval (the PROM)
   bool cue_8bit = false;      // depth cue F >> 8 in 8 bits, as golden's multiplier sees it
+  // Study-only models of a PROM golden does not have (issue 12, docs/sweep.md):
+  // offsets snapped to b-bit intervals (offsets_4bit is b = 4) and compound
+  // weights rounded to w fraction bits. 0 = exact. The hardware stays 4 and 8.
+  int offset_bits = 0, weight_bits = 0;
 };
 
 RefRayResult ref_ray(const ShadedScene& scene, const FrameParams& frame, const RayParams& ray,

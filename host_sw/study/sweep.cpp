@@ -1,5 +1,6 @@
 #include "host_sw/study/sweep.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,8 +14,12 @@
 #include "host_sw/perf/cache_model.hpp"
 #include "host_sw/perf/table1.hpp"
 #include "host_sw/perf/timing_model.hpp"
+#include "host_sw/preprocess/shade.hpp"
+#include "host_sw/preprocess/synthetic.hpp"
 #include "host_sw/ref/metrics.hpp"
 #include "host_sw/ref/ref_compare.hpp"
+#include "host_sw/study/clip.hpp"
+#include "host_sw/study/truth.hpp"
 #include "tables/weight_table.hpp"
 
 namespace rbcvr {
@@ -46,7 +51,8 @@ double psnr_over_rays(const Image8& a, const Image8& b, const std::vector<RayPar
 
 json scene_json(const SceneSpec& s) {
   return {{"name", s.name}, {"class", s.cls}, {"source", s.source}, {"labels", s.labels},
-          {"materials", s.materials}, {"view", s.view}, {"mode", s.mode}, {"resample", s.resample}};
+          {"materials", s.materials}, {"view", s.view}, {"mode", s.mode}, {"resample", s.resample},
+          {"truth", s.truth}, {"truth_scale", s.truth_scale}};
 }
 
 SceneSpec scene_from(const json& j) {
@@ -59,13 +65,17 @@ SceneSpec scene_from(const json& j) {
   s.view = j.value("view", s.view);
   s.mode = j.value("mode", s.mode);
   s.resample = j.value("resample", false);
+  s.truth = j.value("truth", "");
+  s.truth_scale = j.value("truth_scale", 1);
   return s;
 }
 
 json config_json(const SweepConfig& c) {
   return {{"encoder", c.encoder}, {"rmax", c.rmax}, {"step", c.step}, {"cue", c.cue}, {"cache", c.cache},
           {"lines", c.lines}, {"block", c.block}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing},
-          {"ref_offsets_4bit", c.ref_offsets_4bit}, {"ref_cue_8bit", c.ref_cue_8bit}};
+          {"ref_cue_8bit", c.ref_cue_8bit}, {"offset_bits", c.offset_bits},
+          {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"clip", c.clip},
+          {"clocked", c.clocked}, {"truth", c.truth}};
 }
 
 SweepConfig config_from(const json& j) {
@@ -80,8 +90,14 @@ SweepConfig config_from(const json& j) {
   c.vus = j.value("vus", c.vus);
   c.size = j.value("size", c.size);
   c.landing = j.value("landing", c.landing);
-  c.ref_offsets_4bit = j.value("ref_offsets_4bit", false);
   c.ref_cue_8bit = j.value("ref_cue_8bit", false);
+  c.offset_bits = j.value("offset_bits", 0);
+  c.weight_bits = j.value("weight_bits", 0);
+  c.ramp = j.value("ramp", -1);
+  c.smooth = j.value("smooth", 0);
+  c.clip = j.value("clip", false);
+  c.clocked = j.value("clocked", false);
+  c.truth = j.value("truth", false);
   return c;
 }
 
@@ -156,8 +172,16 @@ Camera suite_camera(const std::string& view, int nx, int ny, int nz) {
 std::string point_key(const SceneSpec& s, const SweepConfig& c) {
   std::ostringstream k;
   k << s.name << "|" << c.encoder << "|r" << c.rmax << "|s" << fmt(c.step) << "|cue" << c.cue << "|" << c.cache << c.lines
-    << "|b" << c.block << "|v" << c.vus << "|n" << c.size << "|L" << c.landing << "|q" << c.ref_offsets_4bit
-    << c.ref_cue_8bit;
+    << "|b" << c.block << "|v" << c.vus << "|n" << c.size << "|L" << c.landing << "|q" << c.ref_cue_8bit;
+  // Axes added later are spelled only when not at their default, so older
+  // results files keep their keys.
+  if (c.offset_bits) k << "|ob" << c.offset_bits;
+  if (c.weight_bits) k << "|wb" << c.weight_bits;
+  if (c.ramp >= 0) k << "|ramp" << c.ramp;
+  if (c.smooth) k << "|sm" << c.smooth;
+  if (c.clip) k << "|clip";
+  if (c.clocked) k << "|clocked";
+  if (c.truth) k << "|truth";
   return k.str();
 }
 
@@ -167,66 +191,174 @@ std::string point_command(const std::string& suite_path, const SceneSpec& s, con
     << c.rmax << " --step " << fmt(c.step) << " --cue " << (c.cue ? "on" : "off") << " --cache " << c.cache
     << " --lines " << c.lines << " --block " << c.block << " --vus " << c.vus << " --size " << c.size;
   if (c.landing >= 0) k << " --landing-run " << c.landing;
-  if (c.ref_offsets_4bit) k << " --ref-offsets-4bit";
   if (c.ref_cue_8bit) k << " --ref-cue-8bit";
+  if (c.offset_bits) k << " --offset-bits " << c.offset_bits;
+  if (c.weight_bits) k << " --weight-bits " << c.weight_bits;
+  if (c.ramp >= 0) k << " --ramp " << c.ramp;
+  if (c.smooth) k << " --smooth " << c.smooth;
+  if (c.clip) k << " --clip on";
+  if (c.clocked) k << " --clocked";
+  if (c.truth) k << " --truth";
   k << " -o point.jsonl";
   return k.str();
 }
 
-PreparedScene::PreparedScene(const SceneSpec& spec, int threads) : spec_(spec) {
-  PreprocessOptions po;
-  po.labels_path = spec.labels;
-  po.materials = spec.materials;
-  po.resample = spec.resample;
-  po.threads = threads;
-  scene_ = preprocess(spec.source, po).scene;
+PreparedScene::PreparedScene(const SceneSpec& spec, int threads) : spec_(spec), threads_(threads) {}
+
+PreparedScene::PreparedScene(const SceneSpec& spec, ShadedScene scene) : spec_(spec), in_memory_(true) {
+  variants_["-1/0"].scene = std::move(scene);
 }
 
-PreparedScene::PreparedScene(const SceneSpec& spec, ShadedScene scene) : spec_(spec), scene_(std::move(scene)) {}
+namespace {
+// The material spec the source is classified with when the scene names none.
+std::string default_materials(const SceneSpec& s) {
+  if (!s.materials.empty()) return s.materials;
+  if (is_synthetic_source(s.source)) return make_synthetic(s.source).default_materials;
+  return s.labels.empty() ? kDefaultMaterials : kDefaultMaterialsWithLabels;
+}
+}  // namespace
 
-const RbcImage& PreparedScene::image(const std::string& encoder, int rmax, int threshold) {
+ShadedScene PreparedScene::preprocess_source(const std::string& source, int ramp, int smooth) const {
+  PreprocessOptions po;
+  po.labels_path = spec_.labels;
+  po.materials = spec_.materials;
+  po.resample = spec_.resample;
+  po.threads = threads_;
+  if (smooth) po.smooth_order = smooth;
+  if (ramp >= 0) {  // every material's ramp replaced, the rest of the spec kept
+    std::vector<MaterialDef> m = parse_material_spec(default_materials(spec_));
+    for (MaterialDef& d : m) d.ramp = ramp;
+    po.materials = format_material_spec(m);
+  }
+  return preprocess(source, po).scene;
+}
+
+PreparedScene::Variant& PreparedScene::variant(int ramp, int smooth) {
+  const std::string key = std::to_string(ramp) + "/" + std::to_string(smooth);
+  auto it = variants_.find(key);
+  if (it != variants_.end()) return it->second;
+  if (in_memory_) throw Error("scene " + spec_.name + " is built in memory: no ramp or smoothing variants");
+  Variant& v = variants_[key];
+  v.scene = preprocess_source(spec_.source, ramp, smooth);
+  return v;
+}
+
+const ShadedScene& PreparedScene::scene(int ramp, int smooth) { return variant(ramp, smooth).scene; }
+
+const RbcImage& PreparedScene::image(const std::string& encoder, int rmax, int threshold, int ramp, int smooth) {
+  Variant& v = variant(ramp, smooth);
   const std::string key = encoder + "/" + std::to_string(rmax) + "/" + std::to_string(threshold);
-  auto& slot = images_[key];
+  auto& slot = v.images[key];
   if (!slot) {
     EncodeOptions eo;
     eo.encoder = parse_encoder(encoder);
     eo.threshold = threshold;
-    slot = std::make_unique<RbcImage>(encode_rbc(scene_, rmax, eo));
+    slot = std::make_unique<RbcImage>(encode_rbc(v.scene, rmax, eo));
   }
   return *slot;
 }
 
+const ShadedScene& PreparedScene::truth(int ramp, int smooth) {
+  if (spec_.truth.empty()) throw Error("scene " + spec_.name + " has no analytic truth");
+  const std::string key = std::to_string(ramp) + "/" + std::to_string(smooth);
+  auto it = truths_.find(key);
+  if (it != truths_.end()) return it->second;
+  std::vector<MaterialDef> m = parse_material_spec(default_materials(spec_));
+  if (m.size() != 1) throw Error("truth: scene " + spec_.name + " must have one material");
+  if (ramp >= 0) m[0].ramp = ramp;
+  return truths_[key] = analytic_truth(spec_.source, spec_.truth_scale, m[0], smooth ? smooth : kSmoothOrder, threads_);
+}
+
+namespace {
+double image_psnr(const Image8& a, const Image8& b) {
+  return capped(psnr(plane_from_u8(a.data.data(), a.width, a.height), plane_from_u8(b.data.data(), b.width, b.height)));
+}
+
+bool has_backend(const std::string& name) {
+  for (const std::string& n : backend_names())
+    if (n == name) return true;
+  return false;
+}
+}  // namespace
+
 PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& backend, int threads) {
   if (c.vus < 1 || c.vus > 2) throw Error("sweep: vus " + std::to_string(c.vus) + " must be 1 or 2");
+  if (c.offset_bits < 0 || c.offset_bits > 8)
+    throw Error("sweep: offset bits " + std::to_string(c.offset_bits) + " outside 0..8");
+  if (c.weight_bits < 0 || c.weight_bits > 16)
+    throw Error("sweep: weight bits " + std::to_string(c.weight_bits) + " outside 0..16");
   PointResult r;
   r.scene = scene.spec();
   r.config = c;
   r.key = point_key(r.scene, c);
   const FrameControls controls = controls_for(r.scene, c);
-  const RbcImage& img = scene.image(c.encoder, c.rmax, controls.threshold);
+  const ShadedScene& shaded = scene.scene(c.ramp, c.smooth);
+  const RbcImage& img = scene.image(c.encoder, c.rmax, controls.threshold, c.ramp, c.smooth);
   r.nx = img.nx;
   r.ny = img.ny;
   r.nz = img.nz;
-  RenderRequest req;
-  req.camera = suite_camera(r.scene.view, img.nx, img.ny, img.nz);
-  req.rays.width = req.rays.height = c.size;
-  req.rays.step = c.step;
-  req.rays.block = c.block;
-  req.rays.threads = threads;
-  if (!c.cue) req.rays.cue_near = req.rays.cue_far = 1.0;
-  req.controls = controls;
-  const RenderOutput out = render(img, req, backend);
+  const Camera camera = suite_camera(r.scene.view, img.nx, img.ny, img.nz);
+  RaySettings rs;
+  rs.width = rs.height = c.size;
+  rs.step = c.step;
+  rs.block = c.block;
+  rs.threads = threads;
+  if (!c.cue) rs.cue_near = rs.cue_far = 1.0;
+  // render()'s steps, with the host's optional clipping between ray setup and the VU.
+  RenderOutput out;
+  setup_rays(camera, img.nx, img.ny, img.nz, rs, out.rays);
+  FrameParams& f = out.rays.frame;
+  f.threshold = controls.threshold;
+  f.landing_run = controls.landing_run;
+  std::copy(controls.materials, controls.materials + kMaterials, f.materials);
+  const std::vector<RayParams> all_rays = out.rays.rays;
+  if (c.clip) {
+    out.rays.rays = clip_rays(all_rays, data_box(shaded.intensity));
+    RayCounters unclipped;
+    for (const RayResult& x : run_rays(img, f, all_rays, backend)) unclipped += x.count;
+    r.raypoints_unclipped = unclipped.visited;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  out.results = run_rays(img, f, out.rays.rays, backend);
+  out.seconds_vu = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const RayResult& x : out.results) out.totals += x.count;
+  frames_from_results(c.size, c.size, out.results, out.frames);
   r.golden_seconds = out.seconds_vu;
   r.rays = out.rays.rays.size();
   r.raypoints = out.totals.visited;
+  if (!c.clip) r.raypoints_unclipped = r.raypoints;
   RefOptions ro;
-  ro.offsets_4bit = c.ref_offsets_4bit;
+  ro.offset_bits = c.offset_bits;
+  ro.weight_bits = c.weight_bits;
   ro.cue_8bit = c.ref_cue_8bit;
-  const RefComparison cmp = compare_with_ref(scene.scene(), out, ComposeOptions{}, threads, ro);
+  const RefComparison cmp = compare_with_ref(shaded, out, ComposeOptions{}, threads, ro);
   r.psnr = capped(cmp.metric("composed").psnr);
   r.ssim = cmp.metric("composed").ssim;
-  r.psnr_rays = psnr_over_rays(cmp.golden_image, cmp.ref_image, out.rays.rays);
-  const FrameTrace trace = trace_frame(img, weight_table().data(), out.rays.frame, out.rays.rays, threads);
+  r.psnr_rays = psnr_over_rays(cmp.golden_image, cmp.ref_image, all_rays);
+  if (c.offset_bits || c.weight_bits) {
+    // What that PROM alone costs: the quantised ref against the exact one.
+    const RefComparison exact = compare_with_ref(shaded, out, ComposeOptions{}, threads, RefOptions{});
+    r.quant_psnr = image_psnr(cmp.ref_image, exact.ref_image);
+  }
+  if (c.truth) {
+    const TruthComparison t =
+        compare_with_truth(scene.truth(c.ramp, c.smooth), r.scene.truth_scale, out, cmp.ref_image, threads);
+    r.truth_psnr_golden = capped(t.psnr_golden);
+    r.truth_psnr_ref = capped(t.psnr_ref);
+  }
+  if (c.clocked && has_backend("hls-system")) {
+    // The clocked system model (sim/, registered by the CLI and the tests):
+    // its own Manhattan cache of kCacheLines, a fresh one per frame.
+    BackendOptions bo;
+    bo.vus = c.vus;
+    auto sys = make_backend("hls-system", bo);
+    std::vector<RayResult> results;
+    const RunStats st = sys->run(FrameSetup{&img, weight_table().data(), f}, out.rays.rays, results);
+    r.clocked_ns = st.ns();
+    r.clocked_hit_ratio = st.hit_ratio();
+    r.clocked_same = results == out.results;
+  }
+  const FrameTrace trace = trace_frame(img, weight_table().data(), f, out.rays.rays, threads);
   auto cache = make_cache(parse_cache_kind(c.cache), c.lines);
   cache->invalidate();
   const FrameTiming t = simulate_frame(trace, *cache, c.vus);
@@ -243,7 +375,11 @@ std::string point_json(const PointResult& r) {
                   {"config", config_json(r.config)}, {"dims", {r.nx, r.ny, r.nz}}, {"psnr", r.psnr},
                   {"ssim", r.ssim}, {"psnr_rays", r.psnr_rays}, {"rays", r.rays}, {"raypoints", r.raypoints},
                   {"hits", r.hits}, {"misses", r.misses}, {"hit_ratio", r.hit_ratio}, {"modeled_ns", r.modeled_ns},
-                  {"modeled_fps", r.modeled_fps}, {"golden_seconds", r.golden_seconds}};
+                  {"modeled_fps", r.modeled_fps}, {"golden_seconds", r.golden_seconds},
+                  {"quant_psnr", r.quant_psnr}, {"raypoints_unclipped", r.raypoints_unclipped},
+                  {"clocked_ns", r.clocked_ns}, {"clocked_hit_ratio", r.clocked_hit_ratio},
+                  {"clocked_same", r.clocked_same}, {"truth_psnr_golden", r.truth_psnr_golden},
+                  {"truth_psnr_ref", r.truth_psnr_ref}};
   return j.dump();
 }
 
@@ -269,6 +405,13 @@ PointResult point_from_json(const std::string& line) {
     r.modeled_ns = j.at("modeled_ns");
     r.modeled_fps = j.at("modeled_fps");
     r.golden_seconds = j.at("golden_seconds");
+    r.quant_psnr = j.value("quant_psnr", 0.0);
+    r.raypoints_unclipped = j.value("raypoints_unclipped", r.raypoints);
+    r.clocked_ns = j.value("clocked_ns", 0.0);
+    r.clocked_hit_ratio = j.value("clocked_hit_ratio", 0.0);
+    r.clocked_same = j.value("clocked_same", false);
+    r.truth_psnr_golden = j.value("truth_psnr_golden", 0.0);
+    r.truth_psnr_ref = j.value("truth_psnr_ref", 0.0);
   } catch (const json::exception& e) {
     throw Error(std::string("sweep record: ") + e.what());
   }

@@ -30,6 +30,11 @@ struct SceneSpec {
   std::string view = "far";     // suite_camera()
   std::string mode = "surface"; // render mode (render.hpp)
   bool resample = false;        // box-filter axes over 256 (preprocess.hpp)
+  // Analytic truth (synthetic scenes): the same field sampled `truth_scale`
+  // times finer, e.g. synthetic:marschner-lobb:253 for :64 (253 = 4 * 63 + 1:
+  // every coarse grid point is a fine one). "" = none. truth.hpp.
+  std::string truth;
+  int truth_scale = 1;
 };
 
 // Reads a suite file: {"scenes": [{"name", "class", "source", "labels",
@@ -58,7 +63,19 @@ struct SweepConfig {
   int landing = -1;            // -1 = the mode's default
   // The error budget: ref made to share one of golden's quantisations, so
   // the PSNR gained is that source's share of the error.
-  bool ref_offsets_4bit = false, ref_cue_8bit = false;
+  bool ref_cue_8bit = false;
+  // Study-only PROM models (golden and the VU stay at 4 offset bits and 8-bit
+  // weights): ref snaps offsets to b bits / rounds weights to w bits; 0 = exact.
+  // `quant_psnr` then says what that PROM alone costs (ref at b, w against
+  // exact ref); `psnr` is golden against that ref (b = 4: the budget's row).
+  int offset_bits = 0, weight_bits = 0;
+  // Preprocessing variants (a scene is preprocessed once per variant):
+  // opacity ramp width of every material (-1 = the scene's spec) and the
+  // binomial smoothing order before the gradient (0 = shade.hpp's default).
+  int ramp = -1, smooth = 0;
+  bool clip = false;     // rays clipped to the bounding box of non-empty data (clip.hpp)
+  bool clocked = false;  // also run the clocked system model ("hls-system", if registered)
+  bool truth = false;    // also measure golden and ref against the scene's analytic truth
 };
 
 struct PointResult {
@@ -72,6 +89,13 @@ struct PointResult {
   double hit_ratio = 0;
   double modeled_ns = 0, modeled_fps = 0;  // timing model, `vus` units, `cache` of `lines`
   double golden_seconds = 0;   // golden's software time for the frame (host, informative)
+  double quant_psnr = 0;       // offset_bits/weight_bits: quantised ref against exact ref (else 0)
+  uint64_t raypoints_unclipped = 0;  // clip: what the same frame costs without clipping
+  // clocked: the clocked system model's frame (0 = not run or not registered).
+  double clocked_ns = 0, clocked_hit_ratio = 0;
+  bool clocked_same = false;   // its results equal golden's, ray for ray
+  // truth: PSNR of golden and of ref against the analytic truth (0 = not measured).
+  double truth_psnr_golden = 0, truth_psnr_ref = 0;
 };
 
 inline constexpr double kPsnrCap = 99;  // identical frames: JSON has no infinity
@@ -81,18 +105,29 @@ std::string point_key(const SceneSpec& scene, const SweepConfig& c);
 // The one command that reproduces the point.
 std::string point_command(const std::string& suite_path, const SceneSpec& scene, const SweepConfig& c);
 
-// A scene preprocessed once, and its encodings by (encoder, rmax), made on demand.
+// A scene preprocessed once per preprocessing variant (ramp, smoothing), its
+// encodings by (encoder, rmax, threshold) and its truth, made on demand.
 class PreparedScene {
  public:
   PreparedScene(const SceneSpec& spec, int threads);
   explicit PreparedScene(const SceneSpec& spec, ShadedScene scene);  // a scene built in memory (tests)
   const SceneSpec& spec() const { return spec_; }
-  const ShadedScene& scene() const { return scene_; }
-  const RbcImage& image(const std::string& encoder, int rmax, int threshold);
+  const ShadedScene& scene(int ramp = -1, int smooth = 0);
+  const RbcImage& image(const std::string& encoder, int rmax, int threshold, int ramp = -1, int smooth = 0);
+  const ShadedScene& truth(int ramp = -1, int smooth = 0);  // throws when the scene has none
  private:
+  struct Variant {
+    ShadedScene scene;
+    std::map<std::string, std::unique_ptr<RbcImage>> images;
+  };
+  Variant& variant(int ramp, int smooth);
+  ShadedScene preprocess_source(const std::string& source, int ramp, int smooth) const;
   SceneSpec spec_;
-  ShadedScene scene_;
-  std::map<std::string, std::unique_ptr<RbcImage>> images_;
+  int threads_ = 0;
+  bool in_memory_ = false;
+  std::string spec_materials_;  // canonical material spec of the default variant
+  std::map<std::string, Variant> variants_;
+  std::map<std::string, ShadedScene> truths_;
 };
 
 // Renders the point on `backend` (golden, or any registered back end), the
