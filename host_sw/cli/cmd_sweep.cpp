@@ -3,6 +3,7 @@
 // One JSON line a point is appended to -o; points already in the file are
 // skipped, so an interrupted sweep resumes where it stopped. The library
 // (host_sw/study/sweep.hpp) does the work; this file maps flags to it.
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -20,11 +21,12 @@ namespace rbcvr::cli {
 namespace {
 
 struct SweepArgs {
-  std::string suite = "tests/data/suite/suite.json", scenes, out;
+  std::string suite = "tests/data/suite/suite.json", scenes, out, images;
   std::string encoder = "btc", rmax = "3", step = "0.95", cue = "on", cache = "manhattan", lines = "384",
               block = "8", vus = "1";
   std::string offset_bits = "0", weight_bits = "0", ramp = "scene", smooth = "0", clip = "off";
-  int size = 128, landing = -1, threads = 0;
+  std::string landing = "mode", threshold = "mode";
+  int size = 128, threads = 0;
   bool ref_offsets_4bit = false, ref_cue_8bit = false, clocked = false, truth = false;
 };
 
@@ -63,6 +65,7 @@ int in_range(const std::string& flag, const std::string& v, int lo, int hi) {
 struct ExtraAxis {
   int offset_bits, weight_bits, ramp, smooth;
   bool clip;
+  int landing, threshold;
 };
 std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
   std::vector<ExtraAxis> out;
@@ -71,7 +74,9 @@ std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
     for (const auto& wb : split(a.weight_bits))
       for (const auto& ra : split(a.ramp))
         for (const auto& sm : split(a.smooth))
-          for (const auto& cl : split(a.clip)) {
+          for (const auto& cl : split(a.clip))
+            for (const auto& la : split(a.landing))
+              for (const auto& th : split(a.threshold)) {
             ExtraAxis e{};
             e.offset_bits = in_range("--offset-bits", ob, 0, 8);
             e.weight_bits = in_range("--weight-bits", wb, 0, 16);
@@ -81,6 +86,8 @@ std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
               throw Error("--smooth " + sm + " is not 0 (the default) or even in 2..14");
             if (cl != "on" && cl != "off") throw Error("--clip '" + cl + "' is not on or off");
             e.clip = cl == "on";
+            e.landing = la == "mode" ? -1 : la == "scaled" ? kLandingScaled : in_range("--landing-run", la, 0, 4095);
+            e.threshold = th == "mode" ? -1 : in_range("--threshold", th, 0, 255);
             out.push_back(e);
           }
   return out;
@@ -113,7 +120,8 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
                   c.block = to_int("--block", bl);
                   c.vus = to_int("--vus", vu);
                   c.size = a.size;
-                  c.landing = a.landing;
+                  c.landing = e.landing;
+                  c.threshold = e.threshold;
                   c.ref_cue_8bit = a.ref_cue_8bit;
                   c.offset_bits = e.offset_bits;
                   c.weight_bits = e.weight_bits;
@@ -135,6 +143,14 @@ void progress(size_t done, size_t total, const std::string& what) {
                std::string(size_t(kWidth - filled), '.').c_str(), done, total, what.c_str());
   if (done == total) std::fputc('\n', stderr);
   std::fflush(stderr);
+}
+
+// DIR/<point key>.golden.png and .ref.png: a point's frames, to look at.
+void write_point_images(const std::string& dir, const PointResult& r) {
+  std::string name;
+  for (char ch : r.key) name += std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' ? ch : '_';
+  write_png(dir + "/" + name + ".golden.png", r.golden_image);
+  write_png(dir + "/" + name + ".ref.png", r.ref_image);
 }
 
 int run_sweep(const SweepArgs& a) {
@@ -166,6 +182,7 @@ int run_sweep(const SweepArgs& a) {
       if (!prepared) prepared = std::make_unique<PreparedScene>(s, a.threads);
       PointResult r = run_point(*prepared, c, *backend, a.threads);
       r.command = point_command(a.suite, s, c);
+      if (!a.images.empty()) write_point_images(a.images, r);
       out << point_json(r) << '\n';
       out.flush();  // a killed sweep keeps every finished point
       progress(++n, total, s.name);
@@ -192,7 +209,12 @@ const Registration reg(
       sub.add_option("--block", a->block, "screen block edges, comma-separated")->capture_default_str();
       sub.add_option("--vus", a->vus, "Visualization Units: 1, 2 or 1,2")->capture_default_str();
       sub.add_option("--size", a->size, "rays per side")->check(CLI::Range(8, 1024))->capture_default_str();
-      add_landing_run(sub, a->landing);
+      sub.add_option("--landing-run,--landing", a->landing,
+                     "landing runs L: 'mode' (its default), 0..4095, or 'scaled' (L = round(3.8 / step): the "
+                     "paper's 4 raypoints at step 0.95 kept as a depth), comma-separated")
+          ->capture_default_str();
+      sub.add_option("--threshold", a->threshold, "thresholds T: 'mode' (its default) or 0..255, comma-separated")
+          ->capture_default_str();
       sub.add_flag("--ref-offsets-4bit", a->ref_offsets_4bit, "error budget: ref snaps offsets to the PROM's 4 bits "
                    "(= --offset-bits 4)");
       sub.add_option("--offset-bits", a->offset_bits,
@@ -210,6 +232,7 @@ const Registration reg(
       sub.add_flag("--clocked", a->clocked, "also run the clocked system model (hls-system) for a second modeled time");
       sub.add_flag("--truth", a->truth, "also measure golden and ref against the scene's analytic truth");
       sub.add_flag("--ref-cue-8bit", a->ref_cue_8bit, "error budget: ref quantises the depth cue as golden does");
+      sub.add_option("--images", a->images, "also write each new point's golden and ref frames (PNG) into this directory");
       add_threads(sub, a->threads);
       return [a] { return run_sweep(*a); };
     });

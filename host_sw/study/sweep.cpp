@@ -1,6 +1,7 @@
 #include "host_sw/study/sweep.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -72,7 +73,7 @@ SceneSpec scene_from(const json& j) {
 
 json config_json(const SweepConfig& c) {
   return {{"encoder", c.encoder}, {"rmax", c.rmax}, {"step", c.step}, {"cue", c.cue}, {"cache", c.cache},
-          {"lines", c.lines}, {"block", c.block}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing},
+          {"lines", c.lines}, {"block", c.block}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing}, {"threshold", c.threshold},
           {"ref_cue_8bit", c.ref_cue_8bit}, {"offset_bits", c.offset_bits},
           {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"clip", c.clip},
           {"clocked", c.clocked}, {"truth", c.truth}};
@@ -90,6 +91,7 @@ SweepConfig config_from(const json& j) {
   c.vus = j.value("vus", c.vus);
   c.size = j.value("size", c.size);
   c.landing = j.value("landing", c.landing);
+  c.threshold = j.value("threshold", c.threshold);
   c.ref_cue_8bit = j.value("ref_cue_8bit", false);
   c.offset_bits = j.value("offset_bits", 0);
   c.weight_bits = j.value("weight_bits", 0);
@@ -103,11 +105,17 @@ SweepConfig config_from(const json& j) {
 
 FrameControls controls_for(const SceneSpec& s, const SweepConfig& c) {
   FrameControls fc = mode_defaults(parse_mode(s.mode));
-  if (c.landing >= 0) fc.landing_run = uint16_t(c.landing);
+  if (const int l = landing_for(c); l >= 0) fc.landing_run = uint16_t(l);
+  if (c.threshold >= 0) fc.threshold = uint8_t(c.threshold);
   return fc;
 }
 
 }  // namespace
+
+int landing_for(const SweepConfig& c) {
+  if (c.landing != kLandingScaled) return c.landing;
+  return int(std::clamp(std::lround(3.8 / c.step), 0L, 4094L));
+}
 
 std::vector<SceneSpec> load_suite(const std::string& path) {
   json j;
@@ -160,13 +168,19 @@ Camera suite_camera(const std::string& view, int nx, int ny, int nz) {
     k.fov_deg = 60;
     return k;
   }
+  if (view == "face" || view == "edge") {  // the eye on the +y face's centre / on the +y+z edge's midpoint
+    Camera k = far;
+    k.eye = {c.x, double(ny), view == "face" ? c.z : double(nz)};
+    k.fov_deg = 60;
+    return k;
+  }
   if (view == "axis") {
     Camera a = far;
     a.fov_deg = 2;
     a.eye = c + (far.eye - c) * 8.0;
     return a;
   }
-  throw Error("unknown view '" + view + "' (far, magnified, walk, grazing, side, corner, axis)");
+  throw Error("unknown view '" + view + "' (far, magnified, walk, grazing, side, corner, face, edge, axis)");
 }
 
 std::string point_key(const SceneSpec& s, const SweepConfig& c) {
@@ -175,6 +189,7 @@ std::string point_key(const SceneSpec& s, const SweepConfig& c) {
     << "|b" << c.block << "|v" << c.vus << "|n" << c.size << "|L" << c.landing << "|q" << c.ref_cue_8bit;
   // Axes added later are spelled only when not at their default, so older
   // results files keep their keys.
+  if (c.threshold >= 0) k << "|T" << c.threshold;
   if (c.offset_bits) k << "|ob" << c.offset_bits;
   if (c.weight_bits) k << "|wb" << c.weight_bits;
   if (c.ramp >= 0) k << "|ramp" << c.ramp;
@@ -190,7 +205,9 @@ std::string point_command(const std::string& suite_path, const SceneSpec& s, con
   k << "rbcvr sweep --suite " << suite_path << " --scenes " << s.name << " --encoder " << c.encoder << " --rmax "
     << c.rmax << " --step " << fmt(c.step) << " --cue " << (c.cue ? "on" : "off") << " --cache " << c.cache
     << " --lines " << c.lines << " --block " << c.block << " --vus " << c.vus << " --size " << c.size;
-  if (c.landing >= 0) k << " --landing-run " << c.landing;
+  if (c.landing == kLandingScaled) k << " --landing-run scaled";
+  else if (c.landing >= 0) k << " --landing-run " << c.landing;
+  if (c.threshold >= 0) k << " --threshold " << c.threshold;
   if (c.ref_cue_8bit) k << " --ref-cue-8bit";
   if (c.offset_bits) k << " --offset-bits " << c.offset_bits;
   if (c.weight_bits) k << " --weight-bits " << c.weight_bits;
@@ -335,6 +352,8 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
   r.psnr = capped(cmp.metric("composed").psnr);
   r.ssim = cmp.metric("composed").ssim;
   r.psnr_rays = psnr_over_rays(cmp.golden_image, cmp.ref_image, all_rays);
+  r.golden_image = cmp.golden_image;
+  r.ref_image = cmp.ref_image;
   if (c.offset_bits || c.weight_bits) {
     // What that PROM alone costs: the quantised ref against the exact one.
     const RefComparison exact = compare_with_ref(shaded, out, ComposeOptions{}, threads, RefOptions{});

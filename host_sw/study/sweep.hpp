@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "host_sw/formats/image_io.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/ref/ref_renderer.hpp"
@@ -44,7 +45,8 @@ const SceneSpec& find_scene(const std::vector<SceneSpec>& suite, const std::stri
 
 // far, magnified (Table 1's), walk (eye inside the volume, looking as far
 // does), grazing (rays skimming the top of the volume), side (from +x),
-// corner (eye on a corner of the volume looking at the centre), axis (far,
+// corner (eye on a corner of the volume looking at the centre), face and
+// edge (eye on the +y face's centre, on the +y+z edge's midpoint), axis (far,
 // but every ray nearly parallel to y: 2 degree field).
 Camera suite_camera(const std::string& view, int nx, int ny, int nz);
 
@@ -60,7 +62,8 @@ struct SweepConfig {
   int block = 8;               // screen block edge
   int vus = 1;
   int size = 128;              // rays per side
-  int landing = -1;            // -1 = the mode's default
+  int landing = -1;            // -1 = the mode's default; kLandingScaled = round(3.8 / step)
+  int threshold = -1;          // -1 = the mode's default
   // The error budget: ref made to share one of golden's quantisations, so
   // the PSNR gained is that source's share of the error.
   bool ref_cue_8bit = false;
@@ -96,7 +99,13 @@ struct PointResult {
   bool clocked_same = false;   // its results equal golden's, ray for ray
   // truth: PSNR of golden and of ref against the analytic truth (0 = not measured).
   double truth_psnr_golden = 0, truth_psnr_ref = 0;
+  // The composed frames (not in the JSON record; `rbcvr sweep --images` writes them).
+  Image8 golden_image, ref_image;
 };
+
+// The paper's landing run (4 raypoints at step 0.95) kept as a depth when the step changes.
+inline constexpr int kLandingScaled = -2;
+int landing_for(const SweepConfig& c);  // the L a point's frame gets (-1: the mode's)
 
 inline constexpr double kPsnrCap = 99;  // identical frames: JSON has no infinity
 
