@@ -2,32 +2,48 @@
 # Issue 12's study: the sweeps over the scene suite (resumable: rerun to
 # continue), the Table 1 distance sweeps, the stability suite, then the charts
 # and docs/REPORT.md. Usage: scripts/report.sh [BUILD_DIR] [RESULTS_DIR]
+# SIZE (rays a side of the encoder, walk-through and truth tables, default
+# 256) and GRID_SIZE (the speed grid, budget, clocked and clipping runs,
+# default 128) keep the whole run under 40 minutes on a loaded 2-core machine.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 res=${2:-$build/report}
 threads=${THREADS:-0}
+size=${SIZE:-256}
+gsize=${GRID_SIZE:-128}
 mkdir -p "$res"
 cmake -S "$root" -B "$build" -DRBCVR_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" --target rbcvr test_stability -j2
 cd "$root"
 rb="$build/rbcvr"
+sw() { "$rb" sweep --threads "$threads" "$@"; }
 # 1. Every encoder on every scene at the paper's configuration.
-"$rb" sweep --encoder btc,mse,threshold,interp --size 256 --threads "$threads" -o "$res/encoders.jsonl"
-# 2. The speed grid on one scene of each kind.
-"$rb" sweep --scenes ch2-far,ch2-magnified,ch2-grazing,inia19-far,ml-far,ch2-mip,ch2-aal-translucent \
-  --encoder btc,interp --rmax 0,1,3,5,7 --step 0.5,0.75,0.95,1.25,1.5 --vus 1,2 --size 256 \
-  --threads "$threads" -o "$res/grid.jsonl"
-# 3. The error budget: one source off at a time.
-bs=ch2-far,ch2-magnified,ch2-grazing,ch2-side,ch2bet-far,inia19-far,ml-far,shepp-logan-far
-for axis in "--encoder btc" "--encoder interp" "--step 0.5" "--cue off" "--ref-offsets-4bit" "--ref-cue-8bit" "--landing-run 0"; do
-  "$rb" sweep --scenes $bs $axis --size 256 --threads "$threads" -o "$res/budget.jsonl"
+sw --encoder btc,mse,threshold,interp --size "$size" -o "$res/encoders.jsonl"
+# 2. The speed grid on one scene of each kind (two VUs, the paper's card).
+sw --scenes ch2-far,ch2-magnified,ch2-grazing,ml-far,ch2-mip,ch2-aal-translucent \
+  --encoder btc,interp --rmax 0,3,7 --step 0.5,0.95,1.5 --vus 2 --size "$gsize" -o "$res/grid.jsonl"
+# 3. The error budget: one source off at a time, and the PROM at 3/4/5 offset bits.
+bs=ch2-far,ch2-magnified,ch2-grazing,inia19-far,ml-far
+for axis in "--encoder btc" "--encoder interp" "--step 0.5" "--step 0.5 --landing-run scaled" "--cue off" \
+  "--offset-bits 3,4,5" "--weight-bits 6,7,8" "--ref-cue-8bit" "--landing-run 0" "--threshold 30" "--ramp 40" \
+  "--smooth 2,14"; do
+  sw --scenes $bs $axis --size "$gsize" -o "$res/budget.jsonl"
 done
-# 4. Hit ratio from a far view to a walk-through, on several volumes.
+# 4. The two performance models, and rays clipped to the data's box.
+sw --scenes ch2-far,ch2-magnified,ch2-walk,inia19-far,ml-far --vus 1,2 --clocked --clip off,on --size "$gsize" \
+  -o "$res/clocked.jsonl"
+# 5. Marschner-Lobb against its analytic truth.
+sw --scenes ml-far,ml-magnified --encoder btc,interp --truth --size "$size" -o "$res/truth.jsonl"
+# 6. The walk-through taken apart: encoder, threshold, landing run, step.
+sw --scenes ch2-walk --encoder btc,mse,interp --threshold 20,30,40 --landing-run 2,4,8 --size "$gsize" \
+  -o "$res/walk.jsonl"
+sw --scenes ch2-walk --encoder btc,interp --step 0.5,0.75,1.25 --landing-run scaled --size "$gsize" -o "$res/walk.jsonl"
+# 7. Hit ratio from a far view to a walk-through, on several volumes.
 for v in ch2 ch2bet inia19-t1-brain; do
   [ -f "$res/table1_$v.json" ] || "$rb" table1 /usr/share/mricron/templates/$v.nii.gz --sweep 10 \
     --threads "$threads" -o "$res/table1_$v" >/dev/null
 done
-# 5. The stability cases' measured outcomes.
+# 8. The stability cases' measured outcomes.
 "$build/tests/test_stability" > "$res/stability.txt" || echo "report.sh: stability suite FAILED (see $res/stability.txt)"
 /usr/bin/python3 "$root/scripts/charts/report.py" "$res" "$root"

@@ -1,7 +1,10 @@
 // rbcvr plan: the cheapest point meeting the target, and none when none does.
 #include <gtest/gtest.h>
 
+#include "host_sw/render/render.hpp"
+#include "host_sw/study/clip.hpp"
 #include "host_sw/study/plan.hpp"
+#include "host_sw/study/sweep.hpp"
 
 namespace rbcvr {
 namespace {
@@ -35,6 +38,66 @@ TEST(Plan, NoPointMeetsAnImpossibleTarget) {
   EXPECT_EQ(p.best_psnr->key, "y");
   EXPECT_NE(describe_plan(p, "a", 60).find("no measured configuration"), std::string::npos);
   EXPECT_FALSE(make_plan(pts, "missing", 1).chosen);
+}
+
+// Clipping moves each ray's start by whole raypoints: every model returns the
+// same opaque value, accumulators and landing for every ray, skips or not.
+TEST(Clip, RaysClippedToTheDataBoxReturnTheSameResultsForFewerRaypoints) {
+  ShadedScene s;
+  s.intensity = Volume8(40, 40, 40, 0);
+  s.material = Volume8(40, 40, 40, 0);
+  for (int z = 12; z < 30; ++z)
+    for (int y = 9; y < 25; ++y)
+      for (int x = 15; x < 33; ++x) s.intensity(x, y, z) = uint8_t(60 + 7 * ((x + y + z) % 25));
+  const DataBox box = data_box(s.intensity);
+  EXPECT_EQ(box.lo[0], 15);
+  EXPECT_EQ(box.hi[2], 29);
+  SceneSpec spec;
+  spec.name = "box";
+  spec.source = "memory";
+  PreparedScene p(spec, s);
+  auto golden = make_backend("golden", BackendOptions{.threads = 1});
+  for (int rmax : {0, 7})
+    for (const char* view : {"far", "corner", "walk"}) {
+      const RbcImage& img = p.image("btc", rmax, kSurfaceThreshold);
+      FrameRays fr = setup_rays(suite_camera(view, 40, 40, 40), 40, 40, 40, RaySettings{.width = 48, .height = 48});
+      fr.frame.threshold = kSurfaceThreshold;
+      fr.frame.landing_run = kSurfaceLandingRun;
+      const std::vector<RayParams> clipped = clip_rays(fr.rays, box);
+      ASSERT_LE(clipped.size(), fr.rays.size()) << view;  // from inside the box (walk) every ray sees it
+      const auto all = run_rays(img, fr.frame, fr.rays, *golden);
+      const auto some = run_rays(img, fr.frame, clipped, *golden);
+      uint64_t before = 0, after = 0;
+      size_t j = 0;
+      for (size_t i = 0; i < fr.rays.size(); ++i) {
+        before += all[i].count.visited;
+        if (j < clipped.size() && clipped[j].id == fr.rays[i].id) {
+          EXPECT_EQ(some[j].opaque, all[i].opaque) << view << " ray " << i;
+          EXPECT_EQ(some[j].landed, all[i].landed) << view << " ray " << i;
+          after += some[j++].count.visited;
+        } else {
+          EXPECT_EQ(all[i].landed, 0) << view << ": a dropped ray " << i << " had landed";
+        }
+      }
+      EXPECT_EQ(j, clipped.size());
+      EXPECT_LT(after, before) << view << " rmax " << rmax;
+    }
+  EXPECT_TRUE(clip_rays({RayParams{}}, data_box(Volume8(4, 4, 4, 0))).empty());  // nothing to see: no rays
+}
+
+TEST(Plan, ClippedRaysWinWhenCheaperAndThePlanSaysWhatTheySaved) {
+  PointResult plain = point("a", "plain", 40, 2e6), clipped = point("a", "clipped", 40, 1.5e6);
+  plain.raypoints = plain.raypoints_unclipped = 1000;
+  clipped.config.clip = true;
+  clipped.raypoints = 600;
+  clipped.raypoints_unclipped = 1000;
+  const std::vector<PointResult> pts = {plain, clipped};
+  const Plan p = make_plan(pts, "a", 38);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->key, "clipped");
+  const std::string why = describe_plan(p, "a", 38);
+  EXPECT_NE(why.find("600 of 1000 raypoints (40.0% saved)"), std::string::npos) << why;
+  EXPECT_EQ(make_plan(pts, "a", 38, PlanFilter{"", "off"}).chosen->key, "plain");
 }
 
 }  // namespace

@@ -10,14 +10,14 @@ namespace rbcvr::cli {
 namespace {
 
 struct PlanArgs {
-  std::string scene, results, mode;
+  std::string scene, results, mode, clip;
   double target = 38;
 };
 
 int run_plan(const PlanArgs& a) {
   const auto points = read_points(a.results);
   if (points.empty()) throw Error("plan: no sweep results in " + a.results);
-  const Plan p = make_plan(points, a.scene, a.target, a.mode);
+  const Plan p = make_plan(points, a.scene, a.target, PlanFilter{a.mode, a.clip});
   std::fputs(describe_plan(p, a.scene, a.target).c_str(), stdout);
   return p.chosen ? 0 : 1;
 }
@@ -30,6 +30,9 @@ const Registration reg(
       sub.add_option("--target-psnr", a->target, "golden-vs-ref PSNR to meet, dB")->capture_default_str();
       sub.add_option("--mode", a->mode, "surface | mip | translucent: only points of that scene class")
           ->check(CLI::IsMember({"surface", "mip", "translucent"}));
+      sub.add_option("--clip", a->clip,
+                     "on | off: only points whose rays were (not) clipped to the data's bounding box; default both")
+          ->check(CLI::IsMember({"on", "off"}));
       sub.add_option("-i,--results", a->results, "JSON lines written by rbcvr sweep")->required();
       return [a] { return run_plan(*a); };
     });

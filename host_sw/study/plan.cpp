@@ -5,10 +5,11 @@
 namespace rbcvr {
 
 Plan make_plan(const std::vector<PointResult>& points, const std::string& scene, double target_psnr,
-               const std::string& mode) {
+               const PlanFilter& filter) {
   Plan p;
   for (const PointResult& r : points) {
-    if (r.scene.name != scene || (!mode.empty() && r.scene.cls != mode)) continue;
+    if (r.scene.name != scene || (!filter.mode.empty() && r.scene.cls != filter.mode)) continue;
+    if (!filter.clip.empty() && r.config.clip != (filter.clip == "on")) continue;
     ++p.considered;
     if (!p.fastest || r.modeled_ns < p.fastest->modeled_ns) p.fastest = r;
     if (!p.best_psnr || r.psnr > p.best_psnr->psnr) p.best_psnr = r;
@@ -26,12 +27,25 @@ namespace {
 std::string line(const char* what, const PointResult& r) {
   char b[512];
   std::snprintf(b, sizeof b,
-                "%s: encoder %s, rmax %d, step %g, cue %s, cache %s/%d, block %d, %d VU%s -> %.2f dB, "
+                "%s: encoder %s, rmax %d, step %g, cue %s, cache %s/%d, block %d, %d VU%s%s -> %.2f dB, "
                 "%.1f frames/s modeled (%.2f ms), hit ratio %.1f%%, %llu raypoints\n",
                 what, r.config.encoder.c_str(), r.config.rmax, r.config.step, r.config.cue ? "on" : "off",
                 r.config.cache.c_str(), r.config.lines, r.config.block, r.config.vus, r.config.vus > 1 ? "s" : "",
-                r.psnr, r.modeled_fps, r.modeled_ns * 1e-6, 100 * r.hit_ratio,
-                static_cast<unsigned long long>(r.raypoints));
+                r.config.clip ? ", rays clipped to the data" : "", r.psnr, r.modeled_fps, r.modeled_ns * 1e-6,
+                100 * r.hit_ratio, static_cast<unsigned long long>(r.raypoints));
+  return b;
+}
+
+// What clipping the rays to the data's bounding box did for the chosen point.
+std::string clip_line(const PointResult& r) {
+  if (!r.config.clip || r.raypoints_unclipped == 0) return "";
+  char b[256];
+  const double saved = 1.0 - double(r.raypoints) / double(r.raypoints_unclipped);
+  std::snprintf(b, sizeof b,
+                "  clipping the rays to the bounding box of the non-empty data: %llu of %llu raypoints (%.1f%% saved), "
+                "the same frame\n",
+                static_cast<unsigned long long>(r.raypoints), static_cast<unsigned long long>(r.raypoints_unclipped),
+                100 * saved);
   return b;
 }
 }  // namespace
@@ -44,6 +58,7 @@ std::string describe_plan(const Plan& p, const std::string& scene, double target
   if (p.considered == 0) return s + "no points: run `rbcvr sweep --scenes " + scene + " ...` first\n";
   if (p.chosen) {
     s += line("chosen", *p.chosen);
+    s += clip_line(*p.chosen);
     s += "  reproduce: " + p.chosen->command + "\n";
     if (p.fastest && p.fastest->key != p.chosen->key)
       s += line("  faster but too inaccurate", *p.fastest);

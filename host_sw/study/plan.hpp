@@ -17,9 +17,16 @@ struct Plan {
   size_t considered = 0, meeting = 0;    // points of the scene (and mode), and those meeting the target
 };
 
-// Points of `scene` (and, if `mode` is not empty, of that scene class) from `points`.
+// Which points a plan may choose among besides the scene: `mode` (if not
+// empty) the scene class; `clip` "on" / "off" only points with rays clipped to
+// the data's bounding box or without, "" both (the cheaper wins).
+struct PlanFilter {
+  std::string mode, clip;
+};
+
+// Points of `scene` that pass `filter`, from `points`.
 Plan make_plan(const std::vector<PointResult>& points, const std::string& scene, double target_psnr,
-               const std::string& mode = "");
+               const PlanFilter& filter = {});
 
 // What was chosen and why, in a few lines for the terminal.
 std::string describe_plan(const Plan& p, const std::string& scene, double target_psnr);
