@@ -35,3 +35,6 @@ if(RBCVR_BUILD_BENCHMARKS)
     rbcvr_warnings(${name})
   endforeach()
 endif()
+
+# Issue 14: the same commands on two MPI ranks (registered only with MPI and mpirun).
+add_subdirectory(scale)

@@ -16,6 +16,8 @@
 #include "host_sw/ref/ref_compare.hpp"
 #include "host_sw/render/render.hpp"
 #include "host_sw/preprocess/scene_source.hpp"
+#include "host_sw/scale/split_backend.hpp"
+#include "host_sw/scale/world.hpp"
 #include "host_sw/formats/vector_files.hpp"
 
 namespace rbcvr::cli {
@@ -142,9 +144,13 @@ int run_render(const RenderArgs& a) {
   const RenderRequest req = make_request(a, scene.image);
   BackendOptions bo = a.backend.options;
   bo.threads = a.threads;
-  auto backend = make_backend(a.backend.name, bo);
+  // Under mpirun the frame's screen blocks are split over the ranks and
+  // gathered on rank 0, which alone writes the outputs (docs/scale.md).
+  bo.trace_path = scale::rank_path(bo.trace_path);
+  auto backend = scale::split_over_ranks(make_backend(a.backend.name, bo), req.rays.block);
   RenderOutput out;
   const RenderTiming timing = render_timed(scene.image, req, *backend, a.repeat, out);
+  if (!scale::is_root()) return 0;
   const Image8 screen = compose(out.frames, co);
   RefComparison cmp;
   if (a.compare_ref) {

@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "host_sw/cli/command.hpp"
+#include "host_sw/cli/cosim_regress.hpp"
 #include "host_sw/common/error.hpp"
+#include "host_sw/scale/world.hpp"
 #include "host_sw/vu/golden_backend.hpp"
 #include "sim/hls_backend.hpp"
 #ifdef RBCVR_HAVE_RTL
@@ -19,6 +21,14 @@ std::vector<Command>& commands() {
 }
 }  // namespace rbcvr::cli
 
+namespace {
+int run_command(CLI::App& app, int argc, char** argv, std::function<int()>& run, bool& threw);
+// "rbcvr: " in one process; "rbcvr: rank 3: " on a rank other than 0.
+std::string rank_prefix() {
+  return rbcvr::scale::is_root() ? "rbcvr: " : "rbcvr: rank " + std::to_string(rbcvr::scale::rank()) + ": ";
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace rbcvr::cli;
   rbcvr::register_golden_backends();
@@ -30,6 +40,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "rbcvr 0.1");
   auto& list = commands();
+  add_regress_to_cosim(list);  // cosim --regress (docs/scale.md), beside the command's own file
   std::sort(list.begin(), list.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
   std::function<int()> run;
   for (auto& c : list) {
@@ -38,6 +49,22 @@ int main(int argc, char** argv) {
     *action = c.setup(*sub);
     sub->callback([&run, action] { run = *action; });
   }
+  // Under mpirun/srun every rank runs the same command (docs/scale.md); rank 0
+  // alone speaks on stdout, errors still come from the rank that has them.
+  rbcvr::scale::start(argc, argv);
+  if (rbcvr::scale::size() > 1 && !rbcvr::scale::is_root()) (void)std::freopen("/dev/null", "w", stdout);
+  bool threw = false;
+  const int rc = run_command(app, argc, argv, run, threw);
+  // A rank that failed alone must not leave the others waiting in a
+  // collective; a failure the command gathered and reported (a sweep point,
+  // a regression frame) is a normal end with a non-zero status.
+  if (threw && rbcvr::scale::size() > 1) rbcvr::scale::abort_all(rc);
+  rbcvr::scale::finish();
+  return rc;
+}
+
+namespace {
+int run_command(CLI::App& app, int argc, char** argv, std::function<int()>& run, bool& threw) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,10 +77,13 @@ int main(int argc, char** argv) {
   try {
     return run ? run() : 0;
   } catch (const rbcvr::Error& e) {
-    std::fprintf(stderr, "rbcvr: error: %s\n", e.what());
+    threw = true;
+    std::fprintf(stderr, "%serror: %s\n", rank_prefix().c_str(), e.what());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "rbcvr: internal error: %s\n", e.what());
+    threw = true;
+    std::fprintf(stderr, "%sinternal error: %s\n", rank_prefix().c_str(), e.what());
     return 3;
   }
 }
+}  // namespace
