@@ -1,6 +1,12 @@
 # Issue 14's MPI runs (docs/scale.md): two ranks against one process, byte
 # for byte, and ranks that fail or die. Registered only when rbcvr is built
 # with MPI and mpirun is installed; each case takes seconds.
+# The layer in one process: built and run with or without MPI.
+add_executable(test_work_queue test_work_queue.cpp)
+target_link_libraries(test_work_queue PRIVATE rbcvr_scale GTest::gtest_main)
+rbcvr_warnings(test_work_queue)
+gtest_discover_tests(test_work_queue DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
 find_program(RBCVR_MPIRUN NAMES mpirun mpiexec)
 if(NOT RBCVR_HAVE_MPI OR NOT RBCVR_MPIRUN)
   message(STATUS "tests/scale: MPI or mpirun not found, the MPI tests are not registered")
