@@ -39,6 +39,10 @@ sw --scenes ml-far,ml-magnified --encoder btc,interp --truth --size "$size" -o "
 sw --scenes ch2-walk --encoder btc,mse,interp --threshold 20,30,40 --landing-run 2,4,8 --size "$gsize" \
   -o "$res/walk.jsonl"
 sw --scenes ch2-walk --encoder btc,interp --step 0.5,0.75,1.25 --landing-run scaled --size "$gsize" -o "$res/walk.jsonl"
+sw --scenes ch2-walk,ch2-far --encoder btc --threshold 36,37,38,39,41 --landing-run 4 --size "$gsize" -o "$res/walk.jsonl"
+sw --scenes ch2-walk,ch2-far --encoder btc,interp --ambient 5,10,20,25,30 --size "$gsize" -o "$res/walk.jsonl"
+# 6b. The shading's ambient floor lifted above T (20%: 51 grey levels > T = 40) over the suite.
+sw --encoder btc,interp --ambient 20 --size "$size" -o "$res/ambient.jsonl"
 # 7. Hit ratio from a far view to a walk-through, on several volumes.
 for v in ch2 ch2bet inia19-t1-brain; do
   [ -f "$res/table1_$v.json" ] || "$rb" table1 /usr/share/mricron/templates/$v.nii.gz --sweep 10 \

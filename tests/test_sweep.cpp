@@ -163,6 +163,8 @@ TEST(SweepVariants, RampAndSmoothingRepreprocessTheScene) {
   const ShadedScene& smooth = p.scene(-1, 14);
   EXPECT_NE(base.intensity.data, sharp.intensity.data);
   EXPECT_NE(base.intensity.data, smooth.intensity.data);
+  const ShadedScene& lifted = p.scene(-1, 0, 40);  // ambient 40%: no shaded surface voxel below 0.4 * 255 * alpha
+  EXPECT_NE(base.intensity.data, lifted.intensity.data);
   EXPECT_EQ(&base, &p.scene(-1, 0));  // cached
   EXPECT_THROW(p.scene(-1, 3), Error);  // odd order
 }

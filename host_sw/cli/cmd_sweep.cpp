@@ -24,7 +24,7 @@ struct SweepArgs {
   std::string suite = "tests/data/suite/suite.json", scenes, out, images;
   std::string encoder = "btc", rmax = "3", step = "0.95", cue = "on", cache = "manhattan", lines = "384",
               block = "8", vus = "1";
-  std::string offset_bits = "0", weight_bits = "0", ramp = "scene", smooth = "0", clip = "off";
+  std::string offset_bits = "0", weight_bits = "0", ramp = "scene", smooth = "0", ambient = "default", clip = "off";
   std::string landing = "mode", threshold = "mode";
   int size = 128, threads = 0;
   bool ref_offsets_4bit = false, ref_cue_8bit = false, clocked = false, truth = false;
@@ -63,7 +63,7 @@ int in_range(const std::string& flag, const std::string& v, int lo, int hi) {
 
 // The study-only axes (PROM precision, preprocessing, clipping), each value checked.
 struct ExtraAxis {
-  int offset_bits, weight_bits, ramp, smooth;
+  int offset_bits, weight_bits, ramp, smooth, ambient;
   bool clip;
   int landing, threshold;
 };
@@ -74,6 +74,7 @@ std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
     for (const auto& wb : split(a.weight_bits))
       for (const auto& ra : split(a.ramp))
         for (const auto& sm : split(a.smooth))
+         for (const auto& ka : split(a.ambient))
           for (const auto& cl : split(a.clip))
             for (const auto& la : split(a.landing))
               for (const auto& th : split(a.threshold)) {
@@ -86,6 +87,7 @@ std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
               throw Error("--smooth " + sm + " is not 0 (the default) or even in 2..14");
             if (cl != "on" && cl != "off") throw Error("--clip '" + cl + "' is not on or off");
             e.clip = cl == "on";
+            e.ambient = ka == "default" ? -1 : in_range("--ambient", ka, 0, 100);
             e.landing = la == "mode" ? -1 : la == "scaled" ? kLandingScaled : in_range("--landing-run", la, 0, 4095);
             e.threshold = th == "mode" ? -1 : in_range("--threshold", th, 0, 255);
             out.push_back(e);
@@ -127,6 +129,7 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
                   c.weight_bits = e.weight_bits;
                   c.ramp = e.ramp;
                   c.smooth = e.smooth;
+                  c.ambient = e.ambient;
                   c.clip = e.clip;
                   c.clocked = a.clocked;
                   c.truth = a.truth;
@@ -226,6 +229,8 @@ const Registration reg(
       sub.add_option("--ramp", a->ramp, "opacity ramp width of every material, or 'scene' (its spec)")
           ->capture_default_str();
       sub.add_option("--smooth", a->smooth, "binomial smoothing order before the gradient (0 = default 6; even 2..14)")
+          ->capture_default_str();
+      sub.add_option("--ambient", a->ambient, "ambient term of the shading in percent, or 'default' (15)")
           ->capture_default_str();
       sub.add_option("--clip", a->clip, "rays clipped to the bounding box of non-empty data: on, off, or off,on")
           ->capture_default_str();

@@ -75,7 +75,7 @@ json config_json(const SweepConfig& c) {
   return {{"encoder", c.encoder}, {"rmax", c.rmax}, {"step", c.step}, {"cue", c.cue}, {"cache", c.cache},
           {"lines", c.lines}, {"block", c.block}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing}, {"threshold", c.threshold},
           {"ref_cue_8bit", c.ref_cue_8bit}, {"offset_bits", c.offset_bits},
-          {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"clip", c.clip},
+          {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"ambient", c.ambient}, {"clip", c.clip},
           {"clocked", c.clocked}, {"truth", c.truth}};
 }
 
@@ -97,6 +97,7 @@ SweepConfig config_from(const json& j) {
   c.weight_bits = j.value("weight_bits", 0);
   c.ramp = j.value("ramp", -1);
   c.smooth = j.value("smooth", 0);
+  c.ambient = j.value("ambient", -1);
   c.clip = j.value("clip", false);
   c.clocked = j.value("clocked", false);
   c.truth = j.value("truth", false);
@@ -194,6 +195,7 @@ std::string point_key(const SceneSpec& s, const SweepConfig& c) {
   if (c.weight_bits) k << "|wb" << c.weight_bits;
   if (c.ramp >= 0) k << "|ramp" << c.ramp;
   if (c.smooth) k << "|sm" << c.smooth;
+  if (c.ambient >= 0) k << "|ka" << c.ambient;
   if (c.clip) k << "|clip";
   if (c.clocked) k << "|clocked";
   if (c.truth) k << "|truth";
@@ -213,6 +215,7 @@ std::string point_command(const std::string& suite_path, const SceneSpec& s, con
   if (c.weight_bits) k << " --weight-bits " << c.weight_bits;
   if (c.ramp >= 0) k << " --ramp " << c.ramp;
   if (c.smooth) k << " --smooth " << c.smooth;
+  if (c.ambient >= 0) k << " --ambient " << c.ambient;
   if (c.clip) k << " --clip on";
   if (c.clocked) k << " --clocked";
   if (c.truth) k << " --truth";
@@ -235,13 +238,14 @@ std::string default_materials(const SceneSpec& s) {
 }
 }  // namespace
 
-ShadedScene PreparedScene::preprocess_source(const std::string& source, int ramp, int smooth) const {
+ShadedScene PreparedScene::preprocess_source(const std::string& source, int ramp, int smooth, int ambient) const {
   PreprocessOptions po;
   po.labels_path = spec_.labels;
   po.materials = spec_.materials;
   po.resample = spec_.resample;
   po.threads = threads_;
   if (smooth) po.smooth_order = smooth;
+  if (ambient >= 0) po.ambient = ambient / 100.0;
   if (ramp >= 0) {  // every material's ramp replaced, the rest of the spec kept
     std::vector<MaterialDef> m = parse_material_spec(default_materials(spec_));
     for (MaterialDef& d : m) d.ramp = ramp;
@@ -250,20 +254,24 @@ ShadedScene PreparedScene::preprocess_source(const std::string& source, int ramp
   return preprocess(source, po).scene;
 }
 
-PreparedScene::Variant& PreparedScene::variant(int ramp, int smooth) {
-  const std::string key = std::to_string(ramp) + "/" + std::to_string(smooth);
+PreparedScene::Variant& PreparedScene::variant(int ramp, int smooth, int ambient) {
+  std::string key = std::to_string(ramp) + "/" + std::to_string(smooth);
+  if (ambient >= 0) key += "/ka" + std::to_string(ambient);
   auto it = variants_.find(key);
   if (it != variants_.end()) return it->second;
   if (in_memory_) throw Error("scene " + spec_.name + " is built in memory: no ramp or smoothing variants");
   Variant& v = variants_[key];
-  v.scene = preprocess_source(spec_.source, ramp, smooth);
+  v.scene = preprocess_source(spec_.source, ramp, smooth, ambient);
   return v;
 }
 
-const ShadedScene& PreparedScene::scene(int ramp, int smooth) { return variant(ramp, smooth).scene; }
+const ShadedScene& PreparedScene::scene(int ramp, int smooth, int ambient) {
+  return variant(ramp, smooth, ambient).scene;
+}
 
-const RbcImage& PreparedScene::image(const std::string& encoder, int rmax, int threshold, int ramp, int smooth) {
-  Variant& v = variant(ramp, smooth);
+const RbcImage& PreparedScene::image(const std::string& encoder, int rmax, int threshold, int ramp, int smooth,
+                                     int ambient) {
+  Variant& v = variant(ramp, smooth, ambient);
   const std::string key = encoder + "/" + std::to_string(rmax) + "/" + std::to_string(threshold);
   auto& slot = v.images[key];
   if (!slot) {
@@ -309,8 +317,9 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
   r.config = c;
   r.key = point_key(r.scene, c);
   const FrameControls controls = controls_for(r.scene, c);
-  const ShadedScene& shaded = scene.scene(c.ramp, c.smooth);
-  const RbcImage& img = scene.image(c.encoder, c.rmax, controls.threshold, c.ramp, c.smooth);
+  if (c.truth && c.ambient >= 0) throw Error("sweep: --truth is defined for the default ambient only");
+  const ShadedScene& shaded = scene.scene(c.ramp, c.smooth, c.ambient);
+  const RbcImage& img = scene.image(c.encoder, c.rmax, controls.threshold, c.ramp, c.smooth, c.ambient);
   r.nx = img.nx;
   r.ny = img.ny;
   r.nz = img.nz;

@@ -76,6 +76,7 @@ struct SweepConfig {
   // opacity ramp width of every material (-1 = the scene's spec) and the
   // binomial smoothing order before the gradient (0 = shade.hpp's default).
   int ramp = -1, smooth = 0;
+  int ambient = -1;      // ambient term of the shading in percent (-1 = the default 15)
   bool clip = false;     // rays clipped to the bounding box of non-empty data (clip.hpp)
   bool clocked = false;  // also run the clocked system model ("hls-system", if registered)
   bool truth = false;    // also measure golden and ref against the scene's analytic truth
@@ -121,16 +122,17 @@ class PreparedScene {
   PreparedScene(const SceneSpec& spec, int threads);
   explicit PreparedScene(const SceneSpec& spec, ShadedScene scene);  // a scene built in memory (tests)
   const SceneSpec& spec() const { return spec_; }
-  const ShadedScene& scene(int ramp = -1, int smooth = 0);
-  const RbcImage& image(const std::string& encoder, int rmax, int threshold, int ramp = -1, int smooth = 0);
+  const ShadedScene& scene(int ramp = -1, int smooth = 0, int ambient = -1);
+  const RbcImage& image(const std::string& encoder, int rmax, int threshold, int ramp = -1, int smooth = 0,
+                        int ambient = -1);
   const ShadedScene& truth(int ramp = -1, int smooth = 0);  // throws when the scene has none
  private:
   struct Variant {
     ShadedScene scene;
     std::map<std::string, std::unique_ptr<RbcImage>> images;
   };
-  Variant& variant(int ramp, int smooth);
-  ShadedScene preprocess_source(const std::string& source, int ramp, int smooth) const;
+  Variant& variant(int ramp, int smooth, int ambient);
+  ShadedScene preprocess_source(const std::string& source, int ramp, int smooth, int ambient) const;
   SceneSpec spec_;
   int threads_ = 0;
   bool in_memory_ = false;
