@@ -76,7 +76,14 @@ def read_baseline(path):
 
 
 def write_baseline(path, results, partition):
+    # Entries of units and devices this run did not build (another partition's,
+    # or left out by --units) are kept: accepting one unit's numbers must not
+    # drop the others'.
     entries = baseline_entries(results)
+    old = read_baseline(path)
+    for group in ("units", "devices"):
+        for name, e in old.get(group, {}).items():
+            entries[group].setdefault(name, e)
     doc = {"_comment": "Committed area baseline (CLB estimates) of scripts/area/area.py. A unit or device more than "
                        f"{100 * (partition['growth_limit'] - 1):.0f} % over these numbers fails the area_budget test; "
                        "accept growth by running scripts/area/area.py --update-baseline in the same change.",

@@ -28,6 +28,16 @@ from netlist import is_const
 
 RAM_READ_PINS = {"A0", "A1", "A2", "A3", "A4", "DPRA0", "DPRA1", "DPRA2", "DPRA3"}
 RAM_WRITE_PINS = {"D", "WE", "A0", "A1", "A2", "A3", "A4"}
+
+
+def _reaches(cell_type, in_pin, out_pin):
+    """Whether a combinational cell's input pin reaches that output (only the
+    RAM16X1D has two outputs with separate addresses)."""
+    if cell_type != "RAM16X1D":
+        return True
+    if out_pin == "DPO":
+        return in_pin.startswith("DPRA")
+    return not in_pin.startswith("DPRA")
 ASYNC_PINS = {"CLR", "PRE"}
 ENABLE_PINS = {"CE", "E", "R", "S"}
 
@@ -173,25 +183,28 @@ def analyse(nl, delays, in_arrival="onchip", levels=False):
         arrival = {}
         for cname in order:
             c = nl.cells[cname]
-            best = None
-            for pin, _, b in c.inputs():
-                if is_const(b):
+            # A dual-port RAM's two outputs have their own addresses: SPO reads
+            # at A (the write address), DPO at DPRA, so neither is a path to the other.
+            for out_pin, _, ob in c.outputs():
+                if is_const(ob):
                     continue
-                dl = comb_delay(c, pin)
-                if dl is None:
-                    continue
-                src = arrival.get(b) or start_time(b)
-                if src is None:
-                    continue
-                d = nl.driver.get(b)
-                src_cell = nl.cells[d[0]] if d and d[0] is not None else None
-                tt = src[0] + (0.0 if internal(src_cell, c, pin) else route) + dl
-                if best is None or tt > best[0]:
-                    best = (tt, (b, cname))
-            if best is not None:
-                for _, _, ob in c.outputs():
-                    if not is_const(ob):
-                        arrival[ob] = best
+                best = None
+                for pin, _, b in c.inputs():
+                    if is_const(b) or not _reaches(c.type, pin, out_pin):
+                        continue
+                    dl = comb_delay(c, pin)
+                    if dl is None:
+                        continue
+                    src = arrival.get(b) or start_time(b)
+                    if src is None:
+                        continue
+                    d = nl.driver.get(b)
+                    src_cell = nl.cells[d[0]] if d and d[0] is not None else None
+                    tt = src[0] + (0.0 if internal(src_cell, c, pin) else route) + dl
+                    if best is None or tt > best[0]:
+                        best = (tt, (b, cname))
+                if best is not None:
+                    arrival[ob] = best
         return arrival, start_time
 
     def endpoint_setup(cell, pin, src_cell):

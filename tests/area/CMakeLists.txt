@@ -45,6 +45,13 @@ set_tests_properties(area_checks PROPERTIES DEPENDS area_hand_counted)
 set_tests_properties(area_hand_counted area_checks area_growth area_budget_known_over PROPERTIES
   RESOURCE_LOCK rbcvr_area_yosys)
 
+# The 30 ns VU (rtl/vu_fit, scripts/area/variants): within one XC4013 and the
+# 30 ns clock, and not grown over its baseline entries (docs/area.md, "Beside
+# the paper"). About a minute of Yosys cold, seconds cached.
+add_test(NAME area_vu_fit
+  COMMAND ${RBCVR_AREA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_vu_fit.py --work ${RBCVR_AREA_WORK})
+set_tests_properties(area_vu_fit PROPERTIES LABELS area TIMEOUT 900 RESOURCE_LOCK rbcvr_area_yosys)
+
 # `rbcvr area` runs the flow and returns its status: 0 within budget, 1 over.
 if(TARGET rbcvr)
   set(RBCVR_AREA_CLI_ARGS --work ${RBCVR_AREA_WORK} --no-chart --quiet --check

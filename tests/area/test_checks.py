@@ -104,6 +104,20 @@ class Checks(unittest.TestCase):
         p, _ = self.area(BASE, written, "--check")
         self.assertEqual(p.returncode, 0, p.stderr)
 
+    def test_update_baseline_keeps_the_entries_it_did_not_build(self):
+        # Another partition's unit (as the 30 ns VU of scripts/area/variants)
+        # and a stale number of this one: the first is kept, the second replaced.
+        old = {"units": {"other_unit": {"xc4000_clb": 123, "xc3000_clb": 456},
+                         "counter": {"xc4000_clb": 99, "xc3000_clb": 99}},
+               "devices": {"other_dev": {"part": "XC4013", "clb": 321, "io": 7}}}
+        p, _ = self.area(BASE, old, "--update-baseline")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(self.tmp.name, "baseline.json"), encoding="utf-8") as f:
+            written = json.load(f)
+        self.assertEqual(written["units"]["other_unit"]["xc4000_clb"], 123)
+        self.assertEqual(written["devices"]["other_dev"]["clb"], 321)
+        self.assertEqual(written["units"]["counter"]["xc4000_clb"], 8)
+
     def test_a_device_wrapper_sets_the_pins_and_a_stale_one_falls_back(self):
         part = copy.deepcopy(BASE)
         dev = part["devices"][0]
