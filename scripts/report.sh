@@ -43,6 +43,14 @@ sw --scenes ch2-walk,ch2-far --encoder btc --threshold 36,37,38,39,41 --landing-
 sw --scenes ch2-walk,ch2-far --encoder btc,interp --ambient 5,10,20,25,30 --size "$gsize" -o "$res/walk.jsonl"
 # 6b. The shading's ambient floor lifted above T (20%: 51 grey levels > T = 40) over the suite.
 sw --encoder btc,interp --ambient 20 --size "$size" -o "$res/ambient.jsonl"
+# 6c. The least model a scene needs, with clipping on the menu.
+sw --scenes ch2-far,inia19-far,ml-far --encoder btc,interp --rmax 3,7 --vus 2 --clip off,on --size "$gsize" \
+  -o "$res/grid_clip.jsonl"
+cat "$res/grid.jsonl" "$res/grid_clip.jsonl" > "$res/plan_input.jsonl"
+for p in "ch2-far 39" "inia19-far 43" "ml-far 34" "ch2-mip 41"; do
+  set -- $p
+  "$rb" plan "$1" --target-psnr "$2" -i "$res/plan_input.jsonl" > "$res/plan_$1.txt" || true
+done
 # 7. Hit ratio from a far view to a walk-through, on several volumes.
 for v in ch2 ch2bet inia19-t1-brain; do
   [ -f "$res/table1_$v.json" ] || "$rb" table1 /usr/share/mricron/templates/$v.nii.gz --sweep 10 \
