@@ -216,8 +216,9 @@ if truth:
            "definitions evaluated on the continuous field (the analytic density on a grid 4x finer, 253^3; the "
            "opacity ramp on the continuous density; a Gaussian of the smoothing's physical width; gradients per "
            "coarse voxel), rendered by `ref` on the same rays scaled to the fine grid "
-           "(host_sw/study/truth.hpp). On the same grid (scale 1) it agrees with ref to 44 dB (tests/test_sweep); "
-           "truths at scale 1, 2 and 4 differ by 27.7 and 34.0 dB (it converges).", "",
+           "(host_sw/study/truth.hpp). On the same grid (scale 1) it agrees with ref to 43.9 dB (ml-far, 128 rays, "
+           "measured once; tests/test_sweep asserts > 35 dB on a 24^3 grid), so the definitions match; truths "
+           "at scale 1 and 2 differ by 27.7 dB, at 2 and 4 by 34.0 dB (it converges, about 6 dB per halving).", "",
            "| scene | encoder | golden vs ref | golden vs truth | ref vs truth |", "|---|---|---|---|---|"]
     for r in truth:
         md.append(f"| {r['scene']['name']} | {r['config']['encoder']} | {r['psnr']:.2f} | "
@@ -342,6 +343,10 @@ if t1s:
 stab = os.path.join(res, "stability.txt")
 if os.path.exists(stab):
     md += ["## Stability where methods fail (tests/test_stability.cpp, measured)", "",
+           "Every case renders without a crash or overflow. The N = 4095 and m[s] rows run hand-built rays "
+           "parallel to x (no camera of the suite reaches those register limits): golden equals the clocked HLS "
+           "VU bit for bit and equals itself with skipping off, N = 4096 is refused; their PSNR is over the rays' "
+           "opaque values, golden against ref. Skip radii never change the vessels' frame.", "",
            "| case | PSNR | PSNR rays | hit ratio | raypoints | modeled ms |", "|---|---|---|---|---|---|"]
     for line in open(stab):
         if line.startswith("STABILITY|"):
