@@ -60,6 +60,24 @@ md = ["# Speed against accuracy (issue 12)", "",
       "transaction-level timing model's frame time (host_sw/perf), never a timed test. Every point's JSON "
       "record carries the one command that reproduces it (`command`).", ""]
 
+# --- the targets, first ----------------------------------------------------------
+if enc:
+    def surface_stats(rows):
+        by = {}
+        for r in rows:
+            if r["scene"]["class"] == "surface":
+                by.setdefault(r["config"]["encoder"], []).append((r["psnr"], r["scene"]["name"]))
+        return by
+    md += ["## Targets (median >= 38 dB and worst >= 32 dB over the suite's surface frames, unchanged VU)", "",
+           "| shading | encoder | median | worst | worst frame | median met | worst met |", "|---|---|---|---|---|---|---|"]
+    for shading, rows in (("default (ambient 15%)", enc), ("ambient 20%", ambient)):
+        for e, v in sorted(surface_stats(rows).items()):
+            med, (worst, where) = statistics.median(p for p, _ in v), min(v)
+            md.append(f"| {shading} | {e} | {med:.2f} | {worst:.2f} | {where} | {'yes' if med >= 38 else 'no'} | "
+                      f"{'yes' if worst >= 32 else 'no'} |")
+    md += ["", "The worst-case target is not met; docs/sweep.md says why (the walk-through's threshold sits on the "
+           "shading's ambient floor; Marschner-Lobb magnified stays at 31.1-31.4 dB under every encoder, step, landing run and ambient tried).", ""]
+
 # --- encoders over the suite ------------------------------------------------
 if enc:
     names = ["btc", "mse", "threshold", "interp"]
