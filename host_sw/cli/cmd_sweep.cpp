@@ -166,7 +166,10 @@ int run_sweep(const SweepArgs& a) {
   std::set<std::string> done;
   for (const PointResult& p : read_points(a.out)) done.insert(p.key);
   // Under mpirun: the same points over the ranks, the same file (docs/scale.md).
-  if (scale::size() > 1) return sweep_over_ranks(a.suite, a.out, scenes, configs, done, a.threads);
+  if (scale::size() > 1)
+    return sweep_over_ranks(a.suite, a.out, scenes, configs, done, a.threads, [&a](const PointResult& r) {
+      if (!a.images.empty()) write_point_images(a.images, r);  // on the rank that ran the point
+    });
   std::ofstream out(a.out, std::ios::app);
   if (!out) throw Error("cannot write " + a.out);
   BackendOptions bo;

@@ -12,7 +12,8 @@
 namespace rbcvr::cli {
 
 int sweep_over_ranks(const std::string& suite_path, const std::string& out_path, const std::vector<SceneSpec>& scenes,
-                     const std::vector<SweepConfig>& configs, const std::set<std::string>& done, int threads) {
+                     const std::vector<SweepConfig>& configs, const std::set<std::string>& done, int threads,
+                     const std::function<void(const PointResult&)>& after_point) {
   const size_t nc = configs.size(), total = scenes.size() * nc;
   // Rank 0's results file decides what is left (the others may not see it).
   std::vector<uint8_t> todo_bytes;
@@ -48,6 +49,7 @@ int sweep_over_ranks(const std::string& suite_path, const std::string& out_path,
     }
     PointResult r = run_point(*prepared, configs[p % nc], *backend, threads);
     r.command = point_command(suite_path, scenes[s], configs[p % nc]);
+    if (after_point) after_point(r);
     const std::string line = point_json(r);
     return std::vector<uint8_t>(line.begin(), line.end());
   };
