@@ -5,3 +5,5 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 ctest --test-dir build --output-on-failure -j"$jobs" "$@"
+# ASan+UBSan on a subset of the suites and the fuzz corpora (skips itself without the runtime; docs/fuzz.md).
+[ "${RBCVR_SANITIZE:-1}" = 0 ] || bash scripts/sanitize.sh --ci
