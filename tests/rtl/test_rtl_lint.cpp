@@ -46,11 +46,13 @@ endmodule
 TEST(RtlLint, RepositoryRtlIsClean) {
   std::string log;
   EXPECT_EQ(lint(std::string(RBCVR_SOURCE_DIR) + "/rtl", "verilator yosys", &log), 0) << log;
-  // The whole card is one top; the VUs, the cache controller and the PCI unit
-  // are found as instantiated below it (so linted with it), not as tops.
-  EXPECT_NE(log.find("ok   verilator rbcvr_top"), std::string::npos) << log;
-  EXPECT_NE(log.find("ok   yosys rbcvr_top"), std::string::npos) << log;
-  EXPECT_EQ(log.find("verilator rbcvr_vu"), std::string::npos) << log;
+  // The whole card is one top, and the 30 ns VU variant (rtl/vu_fit, not on
+  // the card) the other; the VUs, the cache controller and the PCI unit are
+  // found as instantiated below the card (so linted with it), not as tops.
+  EXPECT_NE(log.find("tops: rbcvr_top rbcvr_vu_fit\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("ok   verilator rbcvr_top\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("ok   yosys rbcvr_top\n"), std::string::npos) << log;
+  EXPECT_EQ(log.find("verilator rbcvr_vu\n"), std::string::npos) << log;
   EXPECT_EQ(log.find("verilator rbcvr_mul8r"), std::string::npos) << log;
 }
 
