@@ -13,6 +13,12 @@
 // out the five statistics counters, which the paper does not have:
 // res_count_o is then 0. Stats = 1 keeps them, and every result field equals
 // rbcvr_vu's.
+//
+// Waiver: this module is a second top of rtl/ on purpose. It is a design-study
+// variant of the VU (verilated and synthesized on its own, sim/rtl/vu_fit.cmake,
+// scripts/area), not a part of the card, so no rbcvr_top instantiates it and a
+// lint of the whole tree without --top-module sees two tops.
+/* verilator lint_off MULTITOP */
 module rbcvr_vu_fit #(
   parameter integer Stats = 0
 ) (
@@ -245,3 +251,4 @@ module rbcvr_vu_fit #(
   assign req_valid_o   = req_valid;
   assign rsp_ready_o   = 1'b1;
 endmodule
+/* verilator lint_on MULTITOP */
