@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <vector>
@@ -293,6 +294,66 @@ TEST(Camera, BlockOrderIsSquareBlocks) {
   for (const auto& r : fr.rays) {
     while (j < ids.size() && ids[j] != r.id) ++j;
     ASSERT_LT(j, ids.size()) << "ray " << r.id << " out of block order";
+  }
+}
+
+TEST(Camera, HilbertOrderWalksNeighboursAndFinishesEverySquare) {
+  const int side = 16;
+  const auto ids = issue_order(side, side, 8, RayOrder::kHilbert);
+  ASSERT_EQ(ids.size(), size_t(side * side));
+  EXPECT_EQ(std::set<uint32_t>(ids.begin(), ids.end()).size(), ids.size());
+  EXPECT_EQ(ids.front(), 0u);
+  for (size_t i = 1; i < ids.size(); ++i) {
+    const int dx = std::abs(int(ids[i] % side) - int(ids[i - 1] % side));
+    const int dy = std::abs(int(ids[i] / side) - int(ids[i - 1] / side));
+    ASSERT_EQ(dx + dy, 1) << "ray " << i << " is not next to its predecessor";
+  }
+  // Every aligned 2^k square is one run of the order: square screen blocks at every size.
+  for (int k = 1; k <= 8; k *= 2)
+    for (size_t start = 0; start < ids.size(); start += size_t(k * k)) {
+      const uint32_t bx = ids[start] % side / k, by = ids[start] / side / k;
+      for (size_t i = start; i < start + size_t(k * k); ++i)
+        ASSERT_TRUE(ids[i] % side / k == bx && ids[i] / side / k == by) << "square " << k << " at " << start;
+    }
+  // Not a power of two: the curve of the enclosing square, pixels outside skipped.
+  const auto odd = issue_order(10, 7, 8, RayOrder::kHilbert);
+  ASSERT_EQ(odd.size(), 70u);
+  EXPECT_EQ(std::set<uint32_t>(odd.begin(), odd.end()).size(), 70u);
+  for (const uint32_t id : odd) EXPECT_LT(id, 70u);
+  // kBlocks is block_order.
+  EXPECT_EQ(issue_order(10, 7, 4, RayOrder::kBlocks), block_order(10, 7, 4));
+  // Rays come out of setup_rays in that order, and with the same parameters.
+  Camera cam = default_camera(16, 16, 16);
+  cam.fov_deg = 60;
+  RaySettings s;
+  s.width = 10;
+  s.height = 7;
+  const FrameRays blocks = setup_rays(cam, 16, 16, 16, s);
+  s.order = RayOrder::kHilbert;
+  const FrameRays hilbert = setup_rays(cam, 16, 16, 16, s);
+  ASSERT_EQ(hilbert.rays.size(), blocks.rays.size());
+  size_t j = 0;
+  for (const auto& r : hilbert.rays) {
+    while (j < odd.size() && odd[j] != r.id) ++j;
+    ASSERT_LT(j, odd.size()) << "ray " << r.id << " out of Hilbert order";
+  }
+  std::map<uint32_t, RayParams> by_id;
+  for (const auto& r : blocks.rays) by_id[r.id] = r;
+  for (const auto& r : hilbert.rays) {
+    const RayParams& b = by_id.at(r.id);
+    EXPECT_TRUE(r.X == b.X && r.Y == b.Y && r.Z == b.Z && r.dX == b.dX && r.N == b.N && r.F0 == b.F0) << r.id;
+  }
+}
+
+TEST(Camera, RayOrderNames) {
+  EXPECT_EQ(parse_ray_order("blocks"), RayOrder::kBlocks);
+  EXPECT_EQ(parse_ray_order("hilbert"), RayOrder::kHilbert);
+  EXPECT_STREQ(ray_order_name(RayOrder::kHilbert), "hilbert");
+  try {
+    parse_ray_order("zigzag");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'zigzag'"), std::string::npos) << e.what();
   }
 }
 

@@ -107,6 +107,24 @@ TEST(RenderCli, ThreadCountDoesNotChangeTheImage) {
   EXPECT_EQ(read_file(d + "/1.png"), read_file(d + "/2.png"));
 }
 
+TEST(RenderCli, RayOrderDoesNotChangeTheImage) {
+  const std::string d = test::temp_dir("cli_order");
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 40 -o " + d + "/blocks.png --export-vectors " + d + "/vb"), 0);
+  std::string log;
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 40 --order hilbert -o " + d + "/h.png --export-vectors " + d + "/vh",
+                &log), 0) << log;
+  EXPECT_EQ(read_file(d + "/blocks.png"), read_file(d + "/h.png"));
+  // The same rays in another order.
+  const TestVectors vb = read_vectors(d + "/vb"), vh = read_vectors(d + "/vh");
+  ASSERT_EQ(vb.rays.size(), vh.rays.size());
+  EXPECT_NE(read_file(d + "/vb/rays.bin"), read_file(d + "/vh/rays.bin"));
+  expect_vectors_rerun(d + "/vh");
+  // The clocked card takes the rays in the other order: the same image.
+  ASSERT_EQ(cli("render " + scene_rbc() + " --size 40 --order hilbert --backend hls-system -o " + d + "/hs.png", &log),
+            0) << log;
+  EXPECT_EQ(read_file(d + "/blocks.png"), read_file(d + "/hs.png"));
+}
+
 TEST(RenderCli, SyntheticSourceExportsItsRbcBesideTheVectors) {
   const std::string d = test::temp_dir("cli_synth");
   std::string log;
@@ -134,6 +152,7 @@ TEST(RenderCli, BadInputIsRefusedWithoutOutput) {
       {"render " + scene_rbc() + " --weights 1,2 -o " + out, "weights"},
       {"render " + scene_rbc() + " --backend nosuch -o " + out, "nosuch"},
       {"render " + scene_rbc() + " --step 0 -o " + out, "step"},
+      {"render " + scene_rbc() + " --order zigzag -o " + out, "'zigzag'"},
       {"render " + scene_rbc() + " -o " + d + "/no/such/dir/out.png", "out.png"},
       {"compose " + d + "/missing.rbcf -o " + out, "missing.rbcf"},
       {"compose " + scene_rbc() + " -o " + out, "not an rbcvr result file"},

@@ -80,6 +80,16 @@ TEST_F(SweepFixture, RecordsRoundTripAndKeysDiffer) {
   c.encoder = "interp";
   EXPECT_NE(point_key(r.scene, c), r.key);
   EXPECT_THROW(point_from_json("{\"key\": 1}"), std::exception);
+  // The issue order: a key and a flag of its own, the same picture, more hits.
+  c = tiny();
+  c.order = "hilbert";
+  const PointResult h = run(c);
+  EXPECT_NE(h.key, r.key);
+  EXPECT_NE(point_command("suite.json", h.scene, c).find("--order hilbert"), std::string::npos);
+  EXPECT_EQ(point_from_json(point_json(h)).config.order, "hilbert");
+  EXPECT_DOUBLE_EQ(h.psnr, r.psnr);
+  EXPECT_EQ(h.raypoints, r.raypoints);
+  EXPECT_GT(h.hit_ratio, r.hit_ratio);
 }
 
 TEST_F(SweepFixture, OffsetBitsModelCostsLessWithMoreBits) {

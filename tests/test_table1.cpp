@@ -14,6 +14,8 @@
 #include "host_sw/preprocess/preprocess.hpp"
 #include "tests/support.hpp"
 #include "host_sw/perf/table1.hpp"
+#include "host_sw/perf/cache_model.hpp"
+#include "host_sw/perf/timing_model.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;
@@ -73,6 +75,33 @@ TEST(Table1, ViewsAndRelations) {
   // The walk-through end of the sweep hits more than its far end.
   EXPECT_GT(t.sweep.back().cache(CacheKind::kManhattan).one_vu.counts.hit_ratio(),
             t.sweep.front().cache(CacheKind::kManhattan).one_vu.counts.hit_ratio());
+}
+
+// The issue order changes no ray, only which blocks the cache still holds:
+// along a Hilbert curve every ray's successor is its neighbour, so the
+// Manhattan cache (one block per distance) hits more, with one VU and with two
+// taking rays in turn (docs/rtl.md: the figure 14a frame's 2x).
+TEST(Table1, HilbertOrderHitsMoreThanScreenBlocks) {
+  const RbcImage img = shell_scene(48);
+  RaySettings rs;
+  rs.width = rs.height = 64;
+  FrameRays blocks = setup_rays(far_view(48, 48, 48), 48, 48, 48, rs);
+  rs.order = RayOrder::kHilbert;
+  FrameRays hilbert = setup_rays(far_view(48, 48, 48), 48, 48, 48, rs);
+  for (FrameRays* f : {&blocks, &hilbert}) {
+    f->frame.threshold = kSurfaceThreshold;
+    f->frame.landing_run = kSurfaceLandingRun;
+    for (auto& m : f->frame.materials) m = kOpaque;
+  }
+  const FrameTrace tb = trace_frame(img, weight_table().data(), blocks.frame, blocks.rays, 1);
+  const FrameTrace th = trace_frame(img, weight_table().data(), hilbert.frame, hilbert.rays, 1);
+  for (const int vus : {1, 2}) {
+    auto cb = make_cache(CacheKind::kManhattan), ch = make_cache(CacheKind::kManhattan);
+    const FrameTiming b = simulate_frame(tb, *cb, vus), h = simulate_frame(th, *ch, vus);
+    EXPECT_EQ(h.counts.raypoints, b.counts.raypoints);
+    EXPECT_GT(h.counts.hit_ratio(), b.counts.hit_ratio() + 0.02) << vus << " VUs";
+    EXPECT_LT(h.ns, b.ns) << vus << " VUs";
+  }
 }
 
 TEST(Table1, SweepMovesFromFarToInside) {

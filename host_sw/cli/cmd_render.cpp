@@ -30,6 +30,7 @@ struct RenderArgs {
   ClassifyArgs classify;
   BackendArgs backend;
   double fov = NAN, step = 0.95, jitter = 0;
+  std::string order = "blocks";
   bool compare_ref = false;
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
   CLI::Option* fov_option = nullptr;  // given or not: NaN is refused, not taken as "unset"
@@ -62,6 +63,7 @@ RenderRequest make_request(const RenderArgs& a, const RbcImage& img) {
   req.rays.width = req.rays.height = a.size;
   req.rays.step = a.step;
   req.rays.block = a.block;
+  req.rays.order = parse_ray_order(a.order);
   req.rays.jitter = a.jitter;
   if (!a.cue.empty()) {
     double n, f;
@@ -204,6 +206,8 @@ const Registration reg(
       sub.add_option("--size", a->size, "rays per side")->capture_default_str();
       sub.add_option("--step", a->step, "raypoint distance in grid units")->capture_default_str();
       sub.add_option("--block", a->block, "square screen block edge, in rays")->capture_default_str();
+      sub.add_option("--order", a->order, "ray issue order: blocks (square screen blocks of --block) or hilbert")
+          ->capture_default_str();
       sub.add_option("--jitter", a->jitter, "per-pixel dither of the sample grid's phase, 0..1 of a step")
           ->capture_default_str();
       sub.add_option("--depth-cue", a->cue, "cue factors NEAR,FAR at the nearest and farthest point (default 1,0.35)");

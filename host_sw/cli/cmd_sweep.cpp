@@ -23,7 +23,7 @@ namespace {
 struct SweepArgs {
   std::string suite = "tests/data/suite/suite.json", scenes, out, images;
   std::string encoder = "btc", rmax = "3", step = "0.95", cue = "on", cache = "manhattan", lines = "384",
-              block = "8", vus = "1";
+              block = "8", order = "blocks", vus = "1";
   std::string offset_bits = "0", weight_bits = "0", ramp = "scene", smooth = "0", ambient = "default", clip = "off";
   std::string landing = "mode", threshold = "mode";
   int size = 128, threads = 0;
@@ -107,6 +107,7 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
           for (const auto& ca : split(a.cache))
             for (const auto& li : split(a.lines))
               for (const auto& bl : split(a.block))
+               for (const auto& ord : split(a.order))
                 for (const auto& vu : split(a.vus))
                   for (const ExtraAxis& e : extras) {
                   SweepConfig c;
@@ -120,6 +121,8 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
                   c.cache = ca;
                   c.lines = to_int("--lines", li);
                   c.block = to_int("--block", bl);
+                  parse_ray_order(ord);
+                  c.order = ord;
                   c.vus = to_int("--vus", vu);
                   c.size = a.size;
                   c.landing = e.landing;
@@ -213,6 +216,8 @@ const Registration reg(
       sub.add_option("--cache", a->cache, "cache organisations: none, manhattan, address, lru")->capture_default_str();
       sub.add_option("--lines", a->lines, "cache lines, comma-separated")->capture_default_str();
       sub.add_option("--block", a->block, "screen block edges, comma-separated")->capture_default_str();
+      sub.add_option("--order", a->order, "ray issue orders: blocks (square screen blocks), hilbert, comma-separated")
+          ->capture_default_str();
       sub.add_option("--vus", a->vus, "Visualization Units: 1, 2 or 1,2")->capture_default_str();
       sub.add_option("--size", a->size, "rays per side")->check(CLI::Range(8, 1024))->capture_default_str();
       sub.add_option("--landing-run,--landing", a->landing,

@@ -385,6 +385,49 @@ std::vector<uint32_t> block_order(int width, int height, int block) {
   return ids;
 }
 
+const char* ray_order_name(RayOrder o) { return o == RayOrder::kHilbert ? "hilbert" : "blocks"; }
+
+RayOrder parse_ray_order(const std::string& name) {
+  if (name == "blocks") return RayOrder::kBlocks;
+  if (name == "hilbert") return RayOrder::kHilbert;
+  throw Error("rays: order '" + name + "' is not one of blocks, hilbert");
+}
+
+namespace {
+
+// Point d of a Hilbert curve filling a side x side square (side a power of
+// two): the curve is built from the finest level up, each level placing the
+// quadrant given by two bits of d and turning the coarser levels' frame so
+// that the quadrants join end to start.
+void hilbert_point(uint32_t side, uint64_t d, uint32_t& x, uint32_t& y) {
+  x = y = 0;
+  for (uint32_t s = 1; s < side; s *= 2, d /= 4) {
+    const uint32_t rx = 1 & uint32_t(d / 2), ry = 1 & (uint32_t(d) ^ rx);
+    if (ry == 0) {
+      if (rx == 1) x = s - 1 - x, y = s - 1 - y;
+      std::swap(x, y);
+    }
+    x += s * rx;
+    y += s * ry;
+  }
+}
+
+}  // namespace
+
+std::vector<uint32_t> issue_order(int width, int height, int block, RayOrder order) {
+  if (order == RayOrder::kBlocks) return block_order(width, height, block);
+  uint32_t side = 1;
+  while (side < uint32_t(std::max(width, height))) side *= 2;
+  std::vector<uint32_t> ids;
+  ids.reserve(size_t(width) * height);
+  for (uint64_t d = 0; d < uint64_t(side) * side; ++d) {
+    uint32_t x, y;
+    hilbert_point(side, d, x, y);
+    if (x < uint32_t(width) && y < uint32_t(height)) ids.push_back(y * uint32_t(width) + x);
+  }
+  return ids;
+}
+
 void volume_depth_range(const glm::dvec3& eye, int nx, int ny, int nz, double& nearest, double& farthest) {
   const glm::dvec3 hi{nx - 1.0, ny - 1.0, nz - 1.0};
   const glm::dvec3 closest = glm::clamp(eye, glm::dvec3(0.0), hi);
@@ -459,18 +502,14 @@ void setup_rays_into(const Camera& cam, int nx, int ny, int nz, const RaySetting
   // (References bound here: inside the parallel bodies a thread_local name
   // would mean the worker's own buffer.)
   thread_local std::vector<uint32_t> xy_buffer;  // x | y << 16
-  thread_local int xy_key[3] = {0, 0, 0};        // W, H, block of xy_buffer
+  thread_local int xy_key[4] = {0, 0, 0, 0};     // W, H, block, order of xy_buffer
   thread_local std::vector<uint8_t> hit_buffer;
   std::vector<uint32_t>& xy = xy_buffer;
   std::vector<uint8_t>& hit = hit_buffer;
-  if (xy_key[0] != W || xy_key[1] != H || xy_key[2] != s.block) {
-    xy.clear();
-    xy.reserve(n);
-    for (int by = 0; by < H; by += s.block)
-      for (int bx = 0; bx < W; bx += s.block)
-        for (int y = by; y < std::min(H, by + s.block); ++y)
-          for (int x = bx; x < std::min(W, bx + s.block); ++x) xy.push_back(uint32_t(x) | uint32_t(y) << 16);
-    xy_key[0] = W, xy_key[1] = H, xy_key[2] = s.block;
+  if (xy_key[0] != W || xy_key[1] != H || xy_key[2] != s.block || xy_key[3] != int(s.order)) {
+    xy = issue_order(W, H, s.block, s.order);
+    for (uint32_t& v : xy) v = (v % uint32_t(W)) | (v / uint32_t(W)) << 16;
+    xy_key[0] = W, xy_key[1] = H, xy_key[2] = s.block, xy_key[3] = int(s.order);
   }
   hit.assign(n, 0);
   // Every field of a hit is written below; misses are dropped, so stale

@@ -18,10 +18,21 @@ struct Camera {
   double fov_deg = 30;  // vertical field of view
 };
 
+// The order the host issues rays in (DESIGN.md 10: square screen blocks, not
+// scanlines). kBlocks: `block` x `block` squares in raster order, raster order
+// inside a square. kHilbert: the whole screen along a Hilbert curve, which
+// finishes every aligned square of 2^k x 2^k rays before it leaves it, so each
+// ray's successor is a neighbour: what a cache shared by two VUs taking rays in
+// turn wants (docs/rendering.md measures both).
+enum class RayOrder { kBlocks, kHilbert };
+const char* ray_order_name(RayOrder o);
+RayOrder parse_ray_order(const std::string& name);  // "blocks" | "hilbert"; throws rbcvr::Error
+
 struct RaySettings {
   int width = 256, height = 256;  // rays
   double step = 0.95;             // raypoint distance in grid units
   int block = 8;                  // square screen block edge, in rays
+  RayOrder order = RayOrder::kBlocks;
   // Linear depth cueing (paper figure 6): the cue factor is cue_near at the
   // point of the volume nearest the eye and cue_far at the farthest, 1.0 being
   // F = 65535 (the multiplier sees F >> 8 = 255).
@@ -72,6 +83,8 @@ double dither_phase(int x, int y);
 // Ray ids (y * width + x) in issue order: square blocks of `block` x `block`
 // rays in raster order of blocks, raster order inside a block.
 std::vector<uint32_t> block_order(int width, int height, int block);
+// Ray ids in the issue order of `order` (block_order for kBlocks).
+std::vector<uint32_t> issue_order(int width, int height, int block, RayOrder order);
 
 // Distances from `eye` to the nearest and the farthest point of the box
 // [0, n-1]^3 (the nearest is 0 for an eye inside the volume).

@@ -73,7 +73,7 @@ SceneSpec scene_from(const json& j) {
 
 json config_json(const SweepConfig& c) {
   return {{"encoder", c.encoder}, {"rmax", c.rmax}, {"step", c.step}, {"cue", c.cue}, {"cache", c.cache},
-          {"lines", c.lines}, {"block", c.block}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing}, {"threshold", c.threshold},
+          {"lines", c.lines}, {"block", c.block}, {"order", c.order}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing}, {"threshold", c.threshold},
           {"ref_cue_8bit", c.ref_cue_8bit}, {"offset_bits", c.offset_bits},
           {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"ambient", c.ambient}, {"clip", c.clip},
           {"clocked", c.clocked}, {"truth", c.truth}};
@@ -88,6 +88,7 @@ SweepConfig config_from(const json& j) {
   c.cache = j.value("cache", c.cache);
   c.lines = j.value("lines", c.lines);
   c.block = j.value("block", c.block);
+  c.order = j.value("order", c.order);
   c.vus = j.value("vus", c.vus);
   c.size = j.value("size", c.size);
   c.landing = j.value("landing", c.landing);
@@ -199,6 +200,7 @@ std::string point_key(const SceneSpec& s, const SweepConfig& c) {
   if (c.clip) k << "|clip";
   if (c.clocked) k << "|clocked";
   if (c.truth) k << "|truth";
+  if (c.order != "blocks") k << "|" << c.order;
   return k.str();
 }
 
@@ -207,6 +209,7 @@ std::string point_command(const std::string& suite_path, const SceneSpec& s, con
   k << "rbcvr sweep --suite " << suite_path << " --scenes " << s.name << " --encoder " << c.encoder << " --rmax "
     << c.rmax << " --step " << fmt(c.step) << " --cue " << (c.cue ? "on" : "off") << " --cache " << c.cache
     << " --lines " << c.lines << " --block " << c.block << " --vus " << c.vus << " --size " << c.size;
+  if (c.order != "blocks") k << " --order " << c.order;
   if (c.landing == kLandingScaled) k << " --landing-run scaled";
   else if (c.landing >= 0) k << " --landing-run " << c.landing;
   if (c.threshold >= 0) k << " --threshold " << c.threshold;
@@ -328,6 +331,7 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
   rs.width = rs.height = c.size;
   rs.step = c.step;
   rs.block = c.block;
+  rs.order = parse_ray_order(c.order);
   rs.threads = threads;
   if (!c.cue) rs.cue_near = rs.cue_far = 1.0;
   // render()'s steps, with the host's optional clipping between ray setup and the VU.

@@ -60,6 +60,7 @@ struct SweepConfig {
   std::string cache = "manhattan";
   int lines = kCacheLines;
   int block = 8;               // screen block edge
+  std::string order = "blocks";  // ray issue order: blocks | hilbert (camera.hpp RayOrder)
   int vus = 1;
   int size = 128;              // rays per side
   int landing = -1;            // -1 = the mode's default; kLandingScaled = round(3.8 / step)

@@ -37,19 +37,26 @@ struct Frame {
   std::vector<RayParams> rays;
 };
 
-const char* kFrames[] = {"mip", "far"};
+// "far" issues its rays in 8x8 screen blocks (Table1Settings), "far-b2" in
+// 2x2 blocks, "far-hilbert" along a Hilbert curve (RayOrder::kHilbert): the
+// same rays and results, another order, so another hit ratio.
+const char* kFrames[] = {"mip", "far", "far-b2", "far-hilbert"};
 
 const Frame* get_frame(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Frame>> cache;
   auto it = cache.find(name);
   if (it != cache.end()) return it->second.get();
   auto f = std::make_unique<Frame>();
-  if (name == "far") {
+  if (name.rfind("far", 0) == 0) {
     const std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
     if (!std::filesystem::exists(ch2)) return nullptr;
     const Preprocessed p = preprocess(ch2, PreprocessOptions{});
     f->img = encode_rbc(p.scene, kDefaultRmax);
-    const Table1Settings s;  // 256x256 rays, step 0.95, 8x8 screen blocks, T 40, L 4
+    Table1Settings s;  // 256x256 rays, step 0.95, 8x8 screen blocks, T 40, L 4
+    if (name == "far-hilbert")
+      s.rays.order = RayOrder::kHilbert;
+    else if (name.size() > 5)
+      s.rays.block = std::stoi(name.substr(5));
     FrameRays fr = setup_rays(far_view(f->img.nx, f->img.ny, f->img.nz), f->img.nx, f->img.ny, f->img.nz, s.rays);
     fr.frame.threshold = s.threshold;
     fr.frame.landing_run = s.landing_run;
@@ -159,7 +166,8 @@ BENCHMARK(BM_RtlSystem)
     ->Args({1, 2, 0, 8, 8, 0})
     ->Args({1, 2, 0, 0, 5, 0})
     ->Args({1, 2, 0, 0, 5, 1})
+    ->ArgsProduct({{2, 3}, {2}, {0}, {0}, {8}, {0, 1}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Models)->ArgsProduct({{0, 1}, {1, 2}})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Models)->ArgsProduct({{0, 1}, {1, 2}})->Args({3, 2})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
