@@ -40,10 +40,12 @@ sw --scenes ch2-walk --encoder btc,mse,interp --threshold 20,30,40 --landing-run
   -o "$res/walk.jsonl"
 sw --scenes ch2-walk --encoder btc,interp --step 0.5,0.75,1.25 --landing-run scaled --size "$gsize" -o "$res/walk.jsonl"
 sw --scenes ch2-walk,ch2-far --encoder btc --threshold 36,37,38,39,41 --landing-run 4 --size "$gsize" -o "$res/walk.jsonl"
-sw --scenes ch2-walk,ch2-far --encoder btc,interp --ambient 5,10,20,25,30 --size "$gsize" -o "$res/walk.jsonl"
+sw --scenes ch2-walk,ch2-far --encoder btc,interp --ambient 0.05,0.1,0.2,0.25,0.3 --size "$gsize" -o "$res/walk.jsonl"
 # 6b. The shading's ambient floor lifted above T (20%: 51 grey levels > T = 40) over the suite.
-sw --encoder btc,interp --ambient 20 --size "$size" -o "$res/ambient.jsonl"
-# 6c. The least model a scene needs, with clipping on the menu.
+sw --encoder btc,interp --ambient 0.2 --size "$size" -o "$res/ambient.jsonl"
+# 6c. And a wider smoothing before the gradient with it: the configurations that meet both targets.
+sw --encoder btc,interp --smooth 10,14 --ambient 0.2 --size "$size" -o "$res/accurate.jsonl"
+# 6d. The least model a scene needs, with clipping on the menu.
 sw --scenes ch2-far,inia19-far,ml-far --encoder btc,interp --rmax 3,7 --vus 2 --clip off,on --size "$gsize" \
   -o "$res/grid_clip.jsonl"
 cat "$res/grid.jsonl" "$res/grid_clip.jsonl" > "$res/plan_input.jsonl"

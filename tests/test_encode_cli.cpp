@@ -97,6 +97,7 @@ TEST(EncodeCli, BadInputsFailClearlyAndWriteNothing) {
       {"--shaded " + dir + "/sh8.nii.gz --tags " + dir + "/tags5.nii.gz", "tags5.nii.gz: voxel 0 tag 5 out of range 0..3"},
       {"--shaded " + dir + "/vol.nii.gz --tags " + dir + "/sh8.nii.gz", "vol.nii.gz: voxel 0 value 1000"},
       {"--shaded " + dir + "/sh8.nii.gz", "needs --tags"},
+      {"--shaded " + test::data_path("vectors") + " --smooth 14", "--smooth do not apply"},
   };
   for (const auto& c : cases) {
     const std::string out = dir + "/out.rbc", exp = dir + "/exp";

@@ -125,6 +125,21 @@ TEST(RenderCli, RayOrderDoesNotChangeTheImage) {
   EXPECT_EQ(read_file(d + "/blocks.png"), read_file(d + "/hs.png"));
 }
 
+TEST(RenderCli, ShadingAndEncoderOptionsReachTheEncoding) {
+  // The shading and the encoder of an on-the-fly encoding are encode's options.
+  const std::string d = test::temp_dir("cli_shading");
+  const std::string src = "synthetic:marschner-lobb:32 --size 32 --export-vectors ";
+  std::string log;
+  ASSERT_EQ(cli("render " + src + d + "/a -o " + d + "/a.png", &log), 0) << log;
+  ASSERT_EQ(cli("render " + src + d + "/b --smooth 14 --ambient 0.2 -o " + d + "/b.png", &log), 0) << log;
+  ASSERT_EQ(cli("render " + src + d + "/c --encoder interp -o " + d + "/c.png", &log), 0) << log;
+  ASSERT_EQ(cli("encode synthetic:marschner-lobb:32 --smooth 14 --ambient 0.2 -o " + d + "/b.rbc", &log), 0) << log;
+  EXPECT_NE(read_file(d + "/a.png"), read_file(d + "/b.png"));
+  EXPECT_EQ(read_file(d + "/b/scene.rbc"), read_file(d + "/b.rbc"));  // render's encoding is encode's
+  EXPECT_NE(read_file(d + "/a/scene.rbc"), read_file(d + "/c/scene.rbc"));
+  expect_vectors_rerun(d + "/c");
+}
+
 TEST(RenderCli, SyntheticSourceExportsItsRbcBesideTheVectors) {
   const std::string d = test::temp_dir("cli_synth");
   std::string log;
@@ -153,6 +168,9 @@ TEST(RenderCli, BadInputIsRefusedWithoutOutput) {
       {"render " + scene_rbc() + " --backend nosuch -o " + out, "nosuch"},
       {"render " + scene_rbc() + " --step 0 -o " + out, "step"},
       {"render " + scene_rbc() + " --order zigzag -o " + out, "'zigzag'"},
+      {"render " + scene_rbc() + " --ambient 0.2 -o " + out, "already encoded"},
+      {"render synthetic:spheres:16 --smooth 3 -o " + out, "smoothing order 3"},
+      {"render synthetic:spheres:16 --encoder jpeg -o " + out, "jpeg"},
       {"render " + scene_rbc() + " -o " + d + "/no/such/dir/out.png", "out.png"},
       {"compose " + d + "/missing.rbcf -o " + out, "missing.rbcf"},
       {"compose " + scene_rbc() + " -o " + out, "not an rbcvr result file"},

@@ -3,6 +3,8 @@
 // must resume (a second run adds nothing) and record one reproducing command.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <fstream>
 
 #include "host_sw/common/error.hpp"
@@ -206,6 +208,14 @@ TEST(SweepCli, ResumesAndRecordsTheCommandOfEachPoint) {
   EXPECT_DOUBLE_EQ(again[0].psnr, points[3].psnr);
   EXPECT_EQ(again[0].raypoints, points[3].raypoints);
   EXPECT_NE(run_command(std::string(RBCVR_CLI) + " sweep --suite " + dir + "/suite.json --encoder jpeg -o " + out, &log), 0);
+  // --ambient is 0..1 as encode and render take it, kept in whole percent.
+  for (const auto& [value, message] : {std::pair<std::string, std::string>{"20", "out of range 0..1"},
+                                       {"0.205", "not a whole percent"}, {"x", "not a number"}}) {
+    EXPECT_NE(run_command(std::string(RBCVR_CLI) + " sweep --suite " + dir + "/suite.json --ambient " + value +
+                              " -o " + dir + "/bad.jsonl", &log), 0) << value;
+    EXPECT_NE(log.find(message), std::string::npos) << value << ": " << log;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.jsonl"));
 }
 
 }  // namespace

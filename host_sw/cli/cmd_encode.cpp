@@ -25,8 +25,7 @@ struct EncodeArgs {
   ClassifyArgs classify;
   int rmax = kDefaultRmax;
   std::vector<double> window{0.5, 99.5};
-  int lights = 6;
-  double ambient = 0.15;
+  ShadingArgs shading;
   int threads = 0;
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
 };
@@ -65,8 +64,10 @@ int run_encode(const EncodeArgs& a) {
   // Everything the user typed is checked before any work or output.
   if (a.input.empty() == a.shaded.empty())
     throw Error("give either an input volume (IN.nii.gz or synthetic:NAME[:N]) or --shaded, not both or neither");
-  if (!a.shaded.empty() && (!a.classify.labels.empty() || !a.classify.materials.empty() || a.classify.resample))
-    throw Error("--shaded: the pair is already classified and shaded; --labels, --materials and --resample do not apply");
+  if (!a.shaded.empty() && (!a.classify.labels.empty() || !a.classify.materials.empty() || a.classify.resample ||
+                            !a.shading.is_default()))
+    throw Error("--shaded: the pair is already classified and shaded; --labels, --materials, --resample, --lights, "
+                "--ambient and --smooth do not apply");
   if (a.window.size() != 2) throw Error("--window needs two percentiles LO HI");
   if (a.output.size() < 4 || a.output.compare(a.output.size() - 4, 4, ".rbc") != 0)
     throw Error("-o " + a.output + ": output must end in .rbc");
@@ -94,13 +95,10 @@ int run_encode(const EncodeArgs& a) {
   double seconds_load = 0;
   if (from_volume) {
     PreprocessOptions po;
-    po.labels_path = a.classify.labels;
-    po.materials = a.classify.materials;
+    apply_classify(a.classify, po);
+    apply_shading(a.shading, po);
     po.window_lo_pct = a.window[0];
     po.window_hi_pct = a.window[1];
-    po.resample = a.classify.resample;
-    po.lights = a.lights;
-    po.ambient = a.ambient;
     po.threads = a.threads;
     po.limits.max_voxels = a.max_voxels;
     pre = preprocess(a.input, po);
@@ -173,8 +171,7 @@ const Registration reg{
       sub.add_option("--shaded", a->shaded, "encode an already shaded pair: DIR or shaded.nii.gz (with --tags)");
       sub.add_option("--tags", a->tags, "material tags 0..3 for --shaded FILE");
       sub.add_option("--window", a->window, "percentiles mapped to 0 and 255")->expected(2)->capture_default_str();
-      sub.add_option("--lights", a->lights, "directional lights 0..16")->capture_default_str();
-      sub.add_option("--ambient", a->ambient, "ambient term 0..1")->capture_default_str();
+      add_shading(sub, a->shading);
       add_threads(sub, a->threads);
       sub.add_option("--max-voxels", a->max_voxels, "input budget: voxels of one input volume, checked from its header")
           ->check(CLI::Range(uint64_t(1), uint64_t(1) << 36))

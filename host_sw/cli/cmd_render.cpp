@@ -15,6 +15,7 @@
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/ref/ref_compare.hpp"
 #include "host_sw/render/render.hpp"
+#include "host_sw/preprocess/encoders_variants.hpp"
 #include "host_sw/preprocess/scene_source.hpp"
 #include "host_sw/scale/split_backend.hpp"
 #include "host_sw/scale/world.hpp"
@@ -28,6 +29,8 @@ struct RenderArgs {
   std::string eye, target, up, properties, weights = "1,1,1,1,1", cue;
   std::string mode = "surface";
   ClassifyArgs classify;
+  ShadingArgs shading;
+  std::string encoder = "btc";
   BackendArgs backend;
   double fov = NAN, step = 0.95, jitter = 0;
   std::string order = "blocks";
@@ -129,19 +132,21 @@ int run_render(const RenderArgs& a) {
   SceneSourceOptions so;
   so.preprocess.limits.max_voxels = a.max_voxels;
   so.rmax = a.rmax;
-  so.preprocess.labels_path = a.classify.labels;
-  so.preprocess.materials = a.classify.materials;
-  so.preprocess.resample = a.classify.resample;
+  apply_classify(a.classify, so.preprocess);
+  apply_shading(a.shading, so.preprocess);
   so.preprocess.threads = a.threads;
+  so.encode.encoder = parse_encoder(a.encoder);
+  so.encode.threshold = a.threshold >= 0 ? a.threshold : kSurfaceThreshold;
   ComposeOptions co;
   co.weights = parse_weights(a.weights);  // bad flags fail before the long work
   co.upscale = a.upscale;
   if (a.compare_ref && is_rbc_path(a.source))
     throw Error("--compare-ref: " + a.source + " is an .rbc; the float reference needs the uncompressed scene "
                 "(give the NIfTI volume or synthetic:NAME)");
-  if (is_rbc_path(a.source) && (!a.classify.labels.empty() || !a.classify.materials.empty() || a.classify.resample))
-    throw Error(a.source + " is already encoded: --labels, --materials and --resample classify a NIfTI source "
-                "(the material properties P[0..3] are --properties)");
+  if (is_rbc_path(a.source) && (!a.classify.labels.empty() || !a.classify.materials.empty() || a.classify.resample ||
+                                !a.shading.is_default() || a.encoder != "btc"))
+    throw Error(a.source + " is already encoded: --labels, --materials, --resample, --lights, --ambient, --smooth "
+                "and --encoder make one from a NIfTI source (the material properties P[0..3] are --properties)");
   const LoadedScene scene = load_scene(a.source, so);
   const RenderRequest req = make_request(a, scene.image);
   BackendOptions bo = a.backend.options;
@@ -225,6 +230,8 @@ const Registration reg(
       sub.add_option("--save-frames", a->save_frames, "save the per-material frames for rbcvr compose");
       add_rmax(sub, a->rmax);
       add_classify(sub, a->classify);
+      add_shading(sub, a->shading);
+      add_encoder(sub, a->encoder);
       sub.add_option("--max-voxels", a->max_voxels, "input budget: voxels of one input volume, checked from its header")
           ->check(CLI::Range(uint64_t(1), uint64_t(1) << 36))
           ->capture_default_str();

@@ -4,6 +4,7 @@
 // skipped, so an interrupted sweep resumes where it stopped. The library
 // (host_sw/study/sweep.hpp) does the work; this file maps flags to it.
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -61,6 +62,16 @@ int in_range(const std::string& flag, const std::string& v, int lo, int hi) {
   return x;
 }
 
+// --ambient is the shading's ambient term as encode and render take it (0..1);
+// a point keeps it in whole percent (its key and the preprocessing variant).
+int ambient_percent(const std::string& v) {
+  const double x = to_double("--ambient", v);
+  const long pct = std::lround(x * 100);
+  if (!(x >= 0 && x <= 1)) throw Error("--ambient " + v + " out of range 0..1");
+  if (std::fabs(x * 100 - double(pct)) > 1e-6) throw Error("--ambient " + v + " is not a whole percent (0.01 steps)");
+  return int(pct);
+}
+
 // The study-only axes (PROM precision, preprocessing, clipping), each value checked.
 struct ExtraAxis {
   int offset_bits, weight_bits, ramp, smooth, ambient;
@@ -87,7 +98,7 @@ std::vector<ExtraAxis> extra_axes(const SweepArgs& a) {
               throw Error("--smooth " + sm + " is not 0 (the default) or even in 2..14");
             if (cl != "on" && cl != "off") throw Error("--clip '" + cl + "' is not on or off");
             e.clip = cl == "on";
-            e.ambient = ka == "default" ? -1 : in_range("--ambient", ka, 0, 100);
+            e.ambient = ka == "default" ? -1 : ambient_percent(ka);
             e.landing = la == "mode" ? -1 : la == "scaled" ? kLandingScaled : in_range("--landing-run", la, 0, 4095);
             e.threshold = th == "mode" ? -1 : in_range("--threshold", th, 0, 255);
             out.push_back(e);
@@ -238,7 +249,7 @@ const Registration reg(
           ->capture_default_str();
       sub.add_option("--smooth", a->smooth, "binomial smoothing order before the gradient (0 = default 6; even 2..14)")
           ->capture_default_str();
-      sub.add_option("--ambient", a->ambient, "ambient term of the shading in percent, or 'default' (15)")
+      sub.add_option("--ambient", a->ambient, "ambient terms of the shading, 0..1 as encode and render take them (e.g. 0.2), or 'default' (0.15)")
           ->capture_default_str();
       sub.add_option("--clip", a->clip, "rays clipped to the bounding box of non-empty data: on, off, or off,on")
           ->capture_default_str();

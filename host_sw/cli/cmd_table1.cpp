@@ -70,9 +70,7 @@ int run_table1_cmd(const Table1Args& a) {
   SceneSourceOptions so;
   so.preprocess.limits.max_voxels = a.max_voxels;
   so.rmax = a.rmax;
-  so.preprocess.labels_path = a.classify.labels;
-  so.preprocess.materials = a.classify.materials;
-  so.preprocess.resample = a.classify.resample;
+  apply_classify(a.classify, so.preprocess);
   so.preprocess.threads = a.threads;
   const LoadedScene scene = load_scene(a.source, so);
   const std::string source =

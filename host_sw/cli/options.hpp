@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "host_sw/common/params.hpp"
+#include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/vu/vu_backend.hpp"
 
 namespace rbcvr::cli {
@@ -36,6 +37,38 @@ inline void add_classify(CLI::App& sub, ClassifyArgs& c) {
                  "classification spec, e.g. skin:range=40-255:surface,brain:labels=1-90:region "
                  "(docs/preprocessing.md)");
   sub.add_flag("--resample", c.resample, "downsample axes over 256 (box filter) instead of refusing");
+}
+inline void apply_classify(const ClassifyArgs& c, PreprocessOptions& po) {
+  po.labels_path = c.labels;
+  po.materials = c.materials;
+  po.resample = c.resample;
+}
+
+// How a classified volume is shaded (docs/preprocessing.md): directional
+// lights, the ambient term, the smoothing before the gradient. `rbcvr sweep`
+// takes the same options as comma-separated lists.
+struct ShadingArgs {
+  int lights = PreprocessOptions{}.lights;
+  double ambient = PreprocessOptions{}.ambient;
+  int smooth = PreprocessOptions{}.smooth_order;
+  bool is_default() const {
+    const PreprocessOptions d;
+    return lights == d.lights && ambient == d.ambient && smooth == d.smooth_order;
+  }
+};
+inline void add_shading(CLI::App& sub, ShadingArgs& s) {
+  sub.add_option("--lights", s.lights, "directional lights 0..16")->check(CLI::Range(0, 16))->capture_default_str();
+  sub.add_option("--ambient", s.ambient, "ambient term of the shading, 0..1 (a back-lit surface's intensity)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub.add_option("--smooth", s.smooth, "binomial smoothing order before the gradient, even 2..14")
+      ->check(CLI::Range(2, 14))
+      ->capture_default_str();
+}
+inline void apply_shading(const ShadingArgs& s, PreprocessOptions& po) {
+  po.lights = s.lights;
+  po.ambient = s.ambient;
+  po.smooth_order = s.smooth;
 }
 
 // The per-frame controls of the greyvalue processor; -1 = the mode's default.

@@ -24,7 +24,7 @@ LoadedScene load_scene(const std::string& source, const SceneSourceOptions& opti
     throw Error("rmax " + std::to_string(options.rmax) + " is outside 0..7");
   Preprocessed pre = preprocess(source, options.preprocess);
   const auto t1 = clock::now();
-  out.image = encode_rbc(pre.scene, options.rmax);
+  out.image = encode_rbc(pre.scene, options.rmax, options.encode);
   out.seconds_load = std::chrono::duration<double>(t1 - t0).count();
   out.seconds_encode = std::chrono::duration<double>(clock::now() - t1).count();
   out.preprocessed = std::move(pre);

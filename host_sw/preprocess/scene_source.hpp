@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/formats/rbc_format.hpp"
 
@@ -12,6 +13,7 @@ namespace rbcvr {
 struct SceneSourceOptions {
   PreprocessOptions preprocess;  // used for NIfTI and synthetic sources
   int rmax = kDefaultRmax;       // distance-coding radius for on-the-fly encoding
+  EncodeOptions encode;          // which encoder fills the non-empty elements
 };
 
 struct LoadedScene {

@@ -218,7 +218,7 @@ std::string point_command(const std::string& suite_path, const SceneSpec& s, con
   if (c.weight_bits) k << " --weight-bits " << c.weight_bits;
   if (c.ramp >= 0) k << " --ramp " << c.ramp;
   if (c.smooth) k << " --smooth " << c.smooth;
-  if (c.ambient >= 0) k << " --ambient " << c.ambient;
+  if (c.ambient >= 0) k << " --ambient " << fmt(c.ambient / 100.0);
   if (c.clip) k << " --clip on";
   if (c.clocked) k << " --clocked";
   if (c.truth) k << " --truth";
