@@ -18,6 +18,7 @@
 #include "sim/rtl/rtl_vu.hpp"
 #include "sim/rtl/rtl_vu_fit.hpp"
 #include "tables/weight_table.hpp"
+#include "tests/rtl/random_vu_stimulus.hpp"
 #include "tests/support.hpp"
 
 using namespace rbcvr;
@@ -112,68 +113,12 @@ TEST(VuFitVectors, WithoutSkipCodesTheSamePixels) {
 
 // --- Constrained-random frames ------------------------------------------------
 
-RbcImage random_image(std::mt19937& rng) {
-  RbcImage img;
-  img.nx = uint16_t(3 + rng() % 20);
-  img.ny = uint16_t(3 + rng() % 20);
-  img.nz = uint16_t(3 + rng() % 20);
-  img.map = AddressMap::for_dims(img.nx, img.ny, img.nz);
-  img.slots.resize(img.map.slots());
-  const uint32_t empty_percent = 25 + rng() % 50;
-  for (uint32_t& e : img.slots) {
-    if (rng() % 100 < empty_percent) {
-      e = rng() & ~0xFFu;  // empty, random skip codes for every octant
-    } else {
-      e = rng();
-      if ((e & 0xFFu) == 0) e |= 1u + rng() % 255u;
-      // The extremes of the interpolation, and dC > Cu (C below zero).
-      if (rng() % 8 == 0) e = (e & ~0xFFFFu) | 0xFFu | (rng() % 2 ? 0xFF00u : 0u);
-      if (rng() % 16 == 0) e = (e & ~0xFFFFu) | (1u + rng() % 16u) | 0xF000u;
-    }
-  }
-  return img;
-}
-
-FrameParams random_frame(std::mt19937& rng, const RbcImage& img, int k) {
-  FrameParams f;
-  f.base = rng() & ~3u;
-  f.map = img.map;
-  const int tsel = int(rng() % 4);
-  f.threshold = uint8_t(tsel == 0 ? 0 : tsel == 1 ? 255 : rng() % 256);
-  f.landing_run = uint16_t(k % 3 == 0 ? 0 : k % 3 == 1 ? kMaxRaypoints : rng() % 4096);
-  for (int t = 0; t < kMaterials; ++t) f.materials[t] = uint8_t(rng() % 4 ? 1 + rng() % 2 : (rng() % 2) * 3);
-  return f;
-}
-
-int32_t signed24(uint32_t v) { return int32_t(v << 8) >> 8; }
+// The shared stimulus (random_vu_stimulus.hpp), with edges up to 22 and dC > Cu too.
+RbcImage random_image(std::mt19937& rng) { return test::random_image(rng, {20, 8, 16}); }
 
 RayParams random_ray(std::mt19937& rng, uint32_t i) {
-  RayParams r;
+  RayParams r = test::random_ray(rng, i);
   r.id = i * 7u + 1u;
-  r.X = rng() & 0xFFFFFFu;
-  r.Y = rng() & 0xFFFFFFu;
-  r.Z = rng() & 0xFFFFFFu;
-  const uint32_t scale = rng() % 3;
-  auto step = [&] {
-    const int32_t v = signed24(rng());
-    return scale == 0 ? v >> 10 : scale == 1 ? v >> 6 : v;
-  };
-  r.dX = step();
-  r.dY = step();
-  r.dZ = step();
-  r.F0 = rng() & 0xFFFFu;
-  r.dF = signed24(rng()) >> (8 + rng() % 16);
-  const uint32_t nsel = i % 8;
-  r.N = uint16_t(nsel == 0 ? 1 : nsel == 1 ? kMaxRaypoints : 1 + rng() % (nsel < 5 ? 48 : 400));
-  r.octant = uint8_t((i / 8 + i) % kOctants);
-  if (i % 16 == 1) {
-    for (uint16_t& m : r.m) m = 1;
-  } else if (rng() % 2) {
-    skip_table(r.dX, r.dY, r.dZ, r.m);
-  } else {
-    r.m[0] = uint16_t(rng() % 4 ? 1 : 1 + rng() % 3);
-    for (int s = 1; s < kSkipCodes; ++s) r.m[s] = uint16_t(1 + rng() % (rng() % 2 ? 8 : kMaxRaypoints));
-  }
   return r;
 }
 
@@ -195,7 +140,7 @@ TEST_P(VuFitRandom, EqualsGoldenWithAndWithoutCounters) {
   uint64_t classes[4] = {}, landed = 0, skips_taken = 0;
   for (int im = 0; im < 6; ++im) {
     const RbcImage img = random_image(rng);
-    const FrameParams f = random_frame(rng, img, im);
+    const FrameParams f = test::random_frame(rng, img, im);
     std::vector<RayParams> rays;
     for (int i = 0; i < 64; ++i) rays.push_back(random_ray(rng, uint32_t(i)));
     mem.seed = mc.seed + uint32_t(im);
