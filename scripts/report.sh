@@ -33,6 +33,9 @@ done
 # 4. The two performance models, and rays clipped to the data's box.
 sw --scenes ch2-far,ch2-magnified,ch2-walk,inia19-far,ml-far --vus 1,2 --clocked --clip off,on --size "$gsize" \
   -o "$res/clocked.jsonl"
+# 4b. The RTL card as the judge of the two models (the paper's card, 450 ns fills, host traffic on the bus).
+sw --scenes ch2-far,ch2-magnified,ch2-walk,inia19-far,ml-far --vus 1,2 --clocked --rtl --size "$gsize" \
+  -o "$res/models.jsonl"
 # 5. Marschner-Lobb against its analytic truth.
 sw --scenes ml-far,ml-magnified --encoder btc,interp --truth --size "$size" -o "$res/truth.jsonl"
 # 6. The walk-through taken apart: encoder, threshold, landing run, step.

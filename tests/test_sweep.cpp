@@ -216,6 +216,20 @@ TEST(SweepCli, ResumesAndRecordsTheCommandOfEachPoint) {
     EXPECT_NE(log.find(message), std::string::npos) << value << ": " << log;
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad.jsonl"));
+  // --rtl: the Verilog card (registered by the CLI) gives a third time, never
+  // under the clocked model's (its host's rays and results share the bus).
+  for (const int vus : {1, 2}) {
+    const std::string rtl_out = dir + "/rtl" + std::to_string(vus) + ".jsonl";
+    ASSERT_EQ(run_command(std::string(RBCVR_CLI) + " sweep --suite " + dir + "/suite.json --clocked --rtl --vus " +
+                              std::to_string(vus) + " --size 16 --threads 1 -o " + rtl_out, &log), 0) << log;
+    const auto rtl = read_points(rtl_out);
+    ASSERT_EQ(rtl.size(), 1u);
+    EXPECT_TRUE(rtl[0].rtl_same);
+    EXPECT_TRUE(rtl[0].config.rtl);
+    EXPECT_GT(rtl[0].clocked_ns, 0);
+    EXPECT_GE(rtl[0].rtl_ns, rtl[0].clocked_ns) << vus << " VUs";
+    EXPECT_NE(rtl[0].command.find("--rtl"), std::string::npos);
+  }
 }
 
 }  // namespace

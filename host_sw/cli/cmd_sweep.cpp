@@ -28,7 +28,7 @@ struct SweepArgs {
   std::string offset_bits = "0", weight_bits = "0", ramp = "scene", smooth = "0", ambient = "default", clip = "off";
   std::string landing = "mode", threshold = "mode";
   int size = 128, threads = 0;
-  bool ref_offsets_4bit = false, ref_cue_8bit = false, clocked = false, truth = false;
+  bool ref_offsets_4bit = false, ref_cue_8bit = false, clocked = false, rtl = false, truth = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -146,6 +146,7 @@ std::vector<SweepConfig> grid(const SweepArgs& a) {
                   c.ambient = e.ambient;
                   c.clip = e.clip;
                   c.clocked = a.clocked;
+                  c.rtl = a.rtl;
                   c.truth = a.truth;
                   out.push_back(c);
                 }
@@ -254,6 +255,9 @@ const Registration reg(
       sub.add_option("--clip", a->clip, "rays clipped to the bounding box of non-empty data: on, off, or off,on")
           ->capture_default_str();
       sub.add_flag("--clocked", a->clocked, "also run the clocked system model (hls-system) for a second modeled time");
+      sub.add_flag("--rtl", a->rtl,
+                   "also run the Verilog card on its simulated PCI bus (rtl, 450 ns fills, rays and results on the "
+                   "bus) for a third modeled time");
       sub.add_flag("--truth", a->truth, "also measure golden and ref against the scene's analytic truth");
       sub.add_flag("--ref-cue-8bit", a->ref_cue_8bit, "error budget: ref quantises the depth cue as golden does");
       sub.add_option("--images", a->images, "also write each new point's golden and ref frames (PNG) into this directory");

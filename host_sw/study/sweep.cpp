@@ -76,7 +76,7 @@ json config_json(const SweepConfig& c) {
           {"lines", c.lines}, {"block", c.block}, {"order", c.order}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing}, {"threshold", c.threshold},
           {"ref_cue_8bit", c.ref_cue_8bit}, {"offset_bits", c.offset_bits},
           {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"ambient", c.ambient}, {"clip", c.clip},
-          {"clocked", c.clocked}, {"truth", c.truth}};
+          {"clocked", c.clocked}, {"rtl", c.rtl}, {"truth", c.truth}};
 }
 
 SweepConfig config_from(const json& j) {
@@ -101,6 +101,7 @@ SweepConfig config_from(const json& j) {
   c.ambient = j.value("ambient", -1);
   c.clip = j.value("clip", false);
   c.clocked = j.value("clocked", false);
+  c.rtl = j.value("rtl", false);
   c.truth = j.value("truth", false);
   return c;
 }
@@ -199,6 +200,7 @@ std::string point_key(const SceneSpec& s, const SweepConfig& c) {
   if (c.ambient >= 0) k << "|ka" << c.ambient;
   if (c.clip) k << "|clip";
   if (c.clocked) k << "|clocked";
+  if (c.rtl) k << "|rtl";
   if (c.truth) k << "|truth";
   if (c.order != "blocks") k << "|" << c.order;
   return k.str();
@@ -221,6 +223,7 @@ std::string point_command(const std::string& suite_path, const SceneSpec& s, con
   if (c.ambient >= 0) k << " --ambient " << fmt(c.ambient / 100.0);
   if (c.clip) k << " --clip on";
   if (c.clocked) k << " --clocked";
+  if (c.rtl) k << " --rtl";
   if (c.truth) k << " --truth";
   k << " -o point.jsonl";
   return k.str();
@@ -378,18 +381,22 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
     r.truth_psnr_golden = capped(t.psnr_golden);
     r.truth_psnr_ref = capped(t.psnr_ref);
   }
-  if (c.clocked && has_backend("hls-system")) {
-    // The clocked system model (sim/, registered by the CLI and the tests):
-    // its own Manhattan cache of kCacheLines, a fresh one per frame.
+  // The clocked models of the card (sim/, registered by the CLI and the
+  // tests), each with its own Manhattan cache of kCacheLines, fresh per frame:
+  // the HLS system model and the RTL card on its simulated PCI bus.
+  const auto run_model = [&](const std::string& name, double& ns, double& hit_ratio, bool& same) {
+    if (!has_backend(name)) return;
     BackendOptions bo;
     bo.vus = c.vus;
-    auto sys = make_backend("hls-system", bo);
+    auto sys = make_backend(name, bo);
     std::vector<RayResult> results;
     const RunStats st = sys->run(FrameSetup{&img, weight_table().data(), f}, out.rays.rays, results);
-    r.clocked_ns = st.ns();
-    r.clocked_hit_ratio = st.hit_ratio();
-    r.clocked_same = results == out.results;
-  }
+    ns = st.ns();
+    hit_ratio = st.hit_ratio();
+    same = results == out.results;
+  };
+  if (c.clocked) run_model("hls-system", r.clocked_ns, r.clocked_hit_ratio, r.clocked_same);
+  if (c.rtl) run_model("rtl", r.rtl_ns, r.rtl_hit_ratio, r.rtl_same);
   const FrameTrace trace = trace_frame(img, weight_table().data(), f, out.rays.rays, threads);
   auto cache = make_cache(parse_cache_kind(c.cache), c.lines);
   cache->invalidate();
@@ -410,7 +417,8 @@ std::string point_json(const PointResult& r) {
                   {"modeled_fps", r.modeled_fps}, {"golden_seconds", r.golden_seconds},
                   {"quant_psnr", r.quant_psnr}, {"raypoints_unclipped", r.raypoints_unclipped},
                   {"clocked_ns", r.clocked_ns}, {"clocked_hit_ratio", r.clocked_hit_ratio},
-                  {"clocked_same", r.clocked_same}, {"truth_psnr_golden", r.truth_psnr_golden},
+                  {"clocked_same", r.clocked_same}, {"rtl_ns", r.rtl_ns}, {"rtl_hit_ratio", r.rtl_hit_ratio},
+                  {"rtl_same", r.rtl_same}, {"truth_psnr_golden", r.truth_psnr_golden},
                   {"truth_psnr_ref", r.truth_psnr_ref}};
   return j.dump();
 }
@@ -442,6 +450,9 @@ PointResult point_from_json(const std::string& line) {
     r.clocked_ns = j.value("clocked_ns", 0.0);
     r.clocked_hit_ratio = j.value("clocked_hit_ratio", 0.0);
     r.clocked_same = j.value("clocked_same", false);
+    r.rtl_ns = j.value("rtl_ns", 0.0);
+    r.rtl_hit_ratio = j.value("rtl_hit_ratio", 0.0);
+    r.rtl_same = j.value("rtl_same", false);
     r.truth_psnr_golden = j.value("truth_psnr_golden", 0.0);
     r.truth_psnr_ref = j.value("truth_psnr_ref", 0.0);
   } catch (const json::exception& e) {

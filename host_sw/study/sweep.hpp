@@ -80,6 +80,7 @@ struct SweepConfig {
   int ambient = -1;      // ambient term of the shading in percent (-1 = the default 15)
   bool clip = false;     // rays clipped to the bounding box of non-empty data (clip.hpp)
   bool clocked = false;  // also run the clocked system model ("hls-system", if registered)
+  bool rtl = false;      // also run the RTL card on its PCI bus ("rtl", if registered): the third modeled time
   bool truth = false;    // also measure golden and ref against the scene's analytic truth
 };
 
@@ -99,6 +100,9 @@ struct PointResult {
   // clocked: the clocked system model's frame (0 = not run or not registered).
   double clocked_ns = 0, clocked_hit_ratio = 0;
   bool clocked_same = false;   // its results equal golden's, ray for ray
+  // rtl: the Verilog card's frame, host traffic on the bus included (0 = not run or not registered).
+  double rtl_ns = 0, rtl_hit_ratio = 0;
+  bool rtl_same = false;
   // truth: PSNR of golden and of ref against the analytic truth (0 = not measured).
   double truth_psnr_golden = 0, truth_psnr_ref = 0;
   // The composed frames (not in the JSON record; `rbcvr sweep --images` writes them).

@@ -51,6 +51,7 @@ truth = load("truth.jsonl")
 walk = load("walk.jsonl")
 ambient = load("ambient.jsonl")
 accurate = load("accurate.jsonl")
+models = load("models.jsonl")
 
 
 def shading_of(c):
@@ -275,6 +276,39 @@ if clocked:
                   f"{100 * r['hit_ratio']:.1f}% | {100 * r['clocked_hit_ratio']:.1f}% | "
                   f"{'yes' if r['clocked_same'] else 'NO'} |")
     md.append("")
+
+# --- which performance model is right: the RTL card decides ------------------------
+if models:
+    md += ["## Three performance models against the RTL card", "",
+           f"{size_of(models)}x{size_of(models)} rays, the paper's configuration (btc, rmax 3, step 0.95, 450 ns "
+           "fills, the paper's cache controller). `rtl` is the Verilog card co-simulated clock for clock on its "
+           "PCI bus (`--rtl`: the host writes every ray and reads every result over PCI, the card's master does the "
+           "line fills), the reference the two models are judged against. `model` is the transaction-level "
+           "timing model with the paper's per-raypoint costs (240/360/480 ns), `clocked` the HLS system model "
+           "(the same VU and cache as the RTL, rays not on the bus). `same` = the RTL's results equal golden's.", "",
+           "| scene | VUs | model ms | clocked ms | rtl ms | model/rtl | clocked/rtl | hit model | hit rtl | same |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
+    mr, cr = [], []
+    for r in sorted(models, key=lambda r: (r["scene"]["name"], r["config"]["vus"])):
+        c = r["config"]
+        if not r.get("rtl_ns"):
+            continue
+        a, b = r["modeled_ns"] / r["rtl_ns"], r["clocked_ns"] / r["rtl_ns"]
+        mr.append(a)
+        cr.append(b)
+        md.append(f"| {r['scene']['name']} | {c['vus']} | {r['modeled_ns'] * 1e-6:.1f} | {r['clocked_ns'] * 1e-6:.1f} | "
+                  f"{r['rtl_ns'] * 1e-6:.1f} | {a:.2f} | {b:.2f} | {100 * r['hit_ratio']:.1f}% | "
+                  f"{100 * r['rtl_hit_ratio']:.1f}% | {'yes' if r['rtl_same'] else 'NO'} |")
+    if mr:
+        md += ["", f"The clocked system model is the one to trust for this card: {min(cr):.2f}-{max(cr):.2f} of the "
+               "RTL's time, always under it by the host's bus traffic (ray writes, result reads, STATUS reads and the "
+               "fills that wait behind them; docs/rtl.md measures each). The transaction-level model is "
+               f"{min(mr):.2f}-{max(mr):.2f} of it: close on the far views with two VUs, where line fills dominate and "
+               "both charge 450 ns a fill; too slow with one VU, and most of all up close (the walk-through), where "
+               "nearly every fetch hits and its 240-480 ns a raypoint (the paper's VU) meets a VU that takes k + 1 "
+               "clocks of 30 ns. It stays the model of the "
+               "paper's own card (Table 1 reproduces the paper with it); for this project's hardware, use `--clocked` "
+               "or `--rtl`.", ""]
 
 # --- Marschner-Lobb against the analytic truth -------------------------------------
 if truth:
