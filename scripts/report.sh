@@ -19,7 +19,7 @@ cd "$root"
 rb="$build/rbcvr"
 sw() { "$rb" sweep --threads "$threads" "$@"; }
 # 1. Every encoder on every scene at the paper's configuration.
-sw --encoder btc,mse,threshold,interp --size "$size" -o "$res/encoders.jsonl"
+sw --encoder btc,mse,threshold,interp,interp-search --size "$size" -o "$res/encoders.jsonl"
 # 2. The speed grid on one scene of each kind (two VUs, the paper's card).
 sw --scenes ch2-far,ch2-magnified,ch2-grazing,ml-far,ch2-mip,ch2-aal-translucent \
   --encoder btc,interp --rmax 0,3,7 --step 0.5,0.95,1.5 --vus 2 --size "$gsize" -o "$res/grid.jsonl"
@@ -47,7 +47,7 @@ sw --scenes ch2-walk,ch2-far --encoder btc,interp --ambient 0.05,0.1,0.2,0.25,0.
 # 6b. The shading's ambient floor lifted above T (20%: 51 grey levels > T = 40) over the suite.
 sw --encoder btc,interp --ambient 0.2 --size "$size" -o "$res/ambient.jsonl"
 # 6c. And a wider smoothing before the gradient with it: the configurations that meet both targets.
-sw --encoder btc,interp --smooth 10,14 --ambient 0.2 --size "$size" -o "$res/accurate.jsonl"
+sw --encoder btc,interp,interp-search --smooth 10,14 --ambient 0.2 --size "$size" -o "$res/accurate.jsonl"
 # 6d. The least model a scene needs, with clipping on the menu.
 sw --scenes ch2-far,inia19-far,ml-far --encoder btc,interp --rmax 3,7 --vus 2 --clip off,on --size "$gsize" \
   -o "$res/grid_clip.jsonl"

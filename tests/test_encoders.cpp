@@ -5,6 +5,8 @@
 // exactly the voxels at or above T in the upper group.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "host_sw/preprocess/btc.hpp"
@@ -133,6 +135,47 @@ TEST(Encoders, ThresholdSplitsStraddlingBlocksAtT) {
       }
     }
   }
+}
+
+// The sample metric from its definition: trilinear samples at 1/4 steps over
+// x in [0, 2], y and z in [0, 1], decoded against original.
+double sampled_error(const BtcCode& c, const Block& v) {
+  double s = 0;
+  for (int ix = 0; ix <= 8; ++ix)
+    for (int iy = 0; iy <= 4; ++iy)
+      for (int iz = 0; iz <= 4; ++iz) {
+        const double x = ix / 4.0, y = iy / 4.0, z = iz / 4.0;
+        double e = 0;
+        for (int dx = 0; dx < 3; ++dx)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dz = 0; dz < 2; ++dz) {
+              const int p = element::voxel_position(dx, dy, dz);
+              const double w = std::max(0.0, 1 - std::fabs(x - dx)) * (dy ? y : 1 - y) * (dz ? z : 1 - z);
+              const int decoded = (c.decision >> p & 1u) ? c.cu : c.cu - c.dc;
+              e += w * (decoded - v[size_t(p)]);
+            }
+        s += e * e;
+      }
+  return s;
+}
+
+TEST(Encoders, InterpSearchIsNeverWorseThanInterpBetweenTheVoxels) {
+  int better = 0;
+  double sum_interp = 0, sum_search = 0;
+  const std::vector<Block> blocks = random_blocks(2000, 5);
+  for (const Block& b : blocks) {
+    const BtcCode i = encode_block(EncoderKind::kInterp, b.data(), 40);
+    const BtcCode s = encode_block(EncoderKind::kInterpSearch, b.data(), 40);
+    const double ei = interp_sample_error(i, b.data()), es = interp_sample_error(s, b.data());
+    ASSERT_NEAR(ei, sampled_error(i, b), 1e-6 * (1 + ei));  // the metric is the samples' error
+    ASSERT_NEAR(es, sampled_error(s, b), 1e-6 * (1 + es));
+    ASSERT_LE(es, ei + 1e-9);
+    better += es < ei - 1e-9;
+    sum_interp += ei;
+    sum_search += es;
+  }
+  EXPECT_GT(better, int(blocks.size()) / 10) << "the search must find better splits than least squares' in places";
+  EXPECT_LT(sum_search, sum_interp);
 }
 
 TEST(Encoders, EncodeRbcDefaultIsTheBtcImageAndVariantsKeepTheEmptyElements) {

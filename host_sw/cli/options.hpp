@@ -117,7 +117,7 @@ inline void add_backend(CLI::App& sub, BackendArgs& b) {
 // encoders_variants.hpp); every one fills the same element the VU decodes.
 // A command that sweeps takes a comma-separated list in the same option.
 inline void add_encoder(CLI::App& sub, std::string& encoder) {
-  sub.add_option("--encoder", encoder, "element encoder: btc (the paper's moment-preserving BTC), mse, threshold, interp")
+  sub.add_option("--encoder", encoder, "element encoder: btc (the paper's moment-preserving BTC), mse, threshold, interp, interp-search")
       ->capture_default_str();
 }
 

@@ -12,7 +12,7 @@ namespace rbcvr {
 
 namespace {
 
-constexpr const char* kNames[] = {"btc", "mse", "threshold", "interp"};
+constexpr const char* kNames[] = {"btc", "mse", "threshold", "interp", "interp-search"};
 
 int round_level(double x) { return int(std::floor(x + 0.5)); }
 
@@ -117,6 +117,68 @@ BtcCode interp_code(uint16_t upper, const uint8_t v[kBlockVoxels]) {
   return make_code(upper, round_level(cl + span), round_level(cl));
 }
 
+// The interpolated samples' squared error of a code against the voxels, in
+// G's metric (what interp_code minimises for a fixed partition).
+double interp_error(const BtcCode& c, const uint8_t v[kBlockVoxels]) {
+  static const InterpGram gram;
+  double e[kBlockVoxels];
+  for (int p = 0; p < kBlockVoxels; ++p) e[p] = ((c.decision >> p & 1u) ? c.cu : c.cu - c.dc) - double(v[p]);
+  return gram.form(e, e);
+}
+
+// interp_code over every two-level split of the sorted values (a prefix lower,
+// the rest upper; the least-squares split is one of them), keeping the code
+// whose interpolated samples are closest: the split that is best for the
+// voxels need not be best for the samples between them. Every split's
+// least-squares system and error come from running sums over the upper set
+// (G's row sums, G v, and the upper set's block of G), so a split costs
+// O(12), not the 12x12 forms interp_code evaluates; the chosen split is then
+// coded by interp_code itself, and kept only if it beats interp's own.
+BtcCode interp_search_code(const uint8_t v[kBlockVoxels]) {
+  static const InterpGram gram;
+  std::array<int, kBlockVoxels> order;
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return v[a] < v[b]; });
+  double row[kBlockVoxels], gv[kBlockVoxels], a11 = 0, b1 = 0, vgv = 0;
+  for (int p = 0; p < kBlockVoxels; ++p) {
+    row[p] = gv[p] = 0;
+    for (int q = 0; q < kBlockVoxels; ++q) {
+      row[p] += gram.g[p][q];
+      gv[p] += gram.g[p][q] * v[q];
+    }
+    a11 += row[p];
+    b1 += gv[p];
+    vgv += v[p] * gv[p];
+  }
+  // Upper set U = every voxel; then the smallest leave it one by one.
+  double a12 = a11, a22 = a11, b2 = b1;
+  uint16_t upper = uint16_t((1u << kBlockVoxels) - 1);
+  uint16_t best_upper = 0;
+  double best_err = 0;
+  for (int k = 1; k < kBlockVoxels; ++k) {
+    const int r = order[size_t(k - 1)];
+    double in_u = 0;  // sum of G[r][q] over q in U, r still in it
+    for (int q = 0; q < kBlockVoxels; ++q)
+      if (upper >> q & 1u) in_u += gram.g[r][q];
+    a22 -= 2 * in_u - gram.g[r][r];
+    a12 -= row[r];
+    b2 -= gv[r];
+    upper = uint16_t(upper & ~(1u << r));
+    if (v[r] == v[order[size_t(k)]]) continue;
+    const double det = a11 * a22 - a12 * a12;
+    if (std::fabs(det) < 1e-12) continue;
+    const double cl = (b1 * a22 - b2 * a12) / det, span = (a11 * b2 - a12 * b1) / det;
+    const BtcCode c = make_code(upper, round_level(cl + span), round_level(cl));
+    const double lo = c.cu - c.dc, dc = c.dc;  // decoded = lo + dc * [p in U]
+    const double err = lo * lo * a11 + 2 * lo * dc * a12 + dc * dc * a22 - 2 * lo * b1 - 2 * dc * b2 + vgv;
+    if (best_upper == 0 || err < best_err) best_upper = upper, best_err = err;
+  }
+  const BtcCode base = interp_code(mse_partition(v), v);
+  if (best_upper == 0) return base;
+  const BtcCode found = interp_code(best_upper, v);
+  return interp_error(found, v) < interp_error(base, v) ? found : base;
+}
+
 }  // namespace
 
 EncoderKind parse_encoder(const std::string& name) {
@@ -136,6 +198,7 @@ BtcCode encode_block(EncoderKind kind, const uint8_t v[kBlockVoxels], int thresh
     case EncoderKind::kBtc: return btc_encode(v);
     case EncoderKind::kMse: return means_code(mse_partition(v), v);
     case EncoderKind::kInterp: return interp_code(mse_partition(v), v);
+    case EncoderKind::kInterpSearch: return interp_search_code(v);
     case EncoderKind::kThreshold: {
       uint16_t upper = 0;
       int nu = 0;
@@ -147,6 +210,8 @@ BtcCode encode_block(EncoderKind kind, const uint8_t v[kBlockVoxels], int thresh
   }
   return btc_encode(v);
 }
+
+double interp_sample_error(const BtcCode& c, const uint8_t v[kBlockVoxels]) { return interp_error(c, v); }
 
 int64_t block_sse(const BtcCode& c, const uint8_t v[kBlockVoxels]) {
   int64_t s = 0;

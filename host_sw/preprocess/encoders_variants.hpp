@@ -16,9 +16,10 @@ enum class EncoderKind {
   kMse,        // the two-level split and levels of least squared voxel error
   kThreshold,  // blocks straddling the render threshold split at it; levels = group means
   kInterp,     // the least-squares split, levels fitted to the trilinear samples inside the cells
+  kInterpSearch,  // interp over every split of the sorted values: the one whose samples are closest
 };
 
-// "btc", "mse", "threshold", "interp"; throws rbcvr::Error naming the bad name.
+// "btc", "mse", "threshold", "interp", "interp-search"; throws rbcvr::Error naming the bad name.
 EncoderKind parse_encoder(const std::string& name);
 std::string encoder_name(EncoderKind kind);
 std::vector<std::string> encoder_names();  // every kind, in enum order
@@ -30,5 +31,10 @@ BtcCode encode_block(EncoderKind kind, const uint8_t v[kBlockVoxels], int thresh
 
 // Squared error of the decoded voxels against v (for tests and the report).
 int64_t block_sse(const BtcCode& c, const uint8_t v[kBlockVoxels]);
+
+// Squared error of the trilinear samples inside the element's two cells (4
+// a unit along each axis) of the decoded block against those of v: what
+// interp and interp-search minimise.
+double interp_sample_error(const BtcCode& c, const uint8_t v[kBlockVoxels]);
 
 }  // namespace rbcvr

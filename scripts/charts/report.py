@@ -106,7 +106,7 @@ if enc:
 
 # --- encoders over the suite ------------------------------------------------
 if enc:
-    names = ["btc", "mse", "threshold", "interp"]
+    names = [n for n in ["btc", "mse", "threshold", "interp", "interp-search"] if any(r["config"]["encoder"] == n for r in enc)]
     scenes = []
     table = {}
     for r in enc:
@@ -127,14 +127,15 @@ if enc:
         md.append(f"| {label} | " + " | ".join(f"{f([table[s][n] for s in surf if n in table[s]]):.2f}" for n in names) + " |")
     md.append("")
     fig, ax = plt.subplots(figsize=(9, 3.6))
-    w = 0.2
+    w = 0.8 / len(names)
     for i, n in enumerate(names):
-        ax.bar([k + (i - 1.5) * w for k in range(len(scenes))], [table[s].get(n, 0) for s in scenes], w, label=n)
+        ax.bar([k + (i - (len(names) - 1) / 2) * w for k in range(len(scenes))], [table[s].get(n, 0) for s in scenes],
+               w, label=n)
     ax.set_xticks(range(len(scenes)))
     ax.set_xticklabels(scenes, rotation=60, ha="right", fontsize=7)
     ax.set_ylim(20, 50)
     ax.set_ylabel("PSNR golden vs ref (dB)")
-    ax.legend(fontsize=7, ncol=4)
+    ax.legend(fontsize=7, ncol=len(names))
     save(fig, "encoders.png")
     md += ["![encoders](figures/encoders.png)", ""]
 
