@@ -31,6 +31,18 @@ TEST(Plan, PicksTheCheapestPointThatMeetsTheTarget) {
   EXPECT_EQ(make_plan(pts, "a", 44).chosen->key, "slow-best");
 }
 
+TEST(Plan, SaysWhichRayOrderItChose) {
+  std::vector<PointResult> pts = {point("a", "blocks", 40, 3e6), point("a", "hilbert", 40, 2e6)};
+  pts[1].config.order = "hilbert";
+  const Plan p = make_plan(pts, "a", 38);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->key, "hilbert");
+  const std::string text = describe_plan(p, "a", 38);
+  EXPECT_NE(text.find("chosen: encoder btc"), std::string::npos) << text;
+  EXPECT_NE(text.find("hilbert order"), std::string::npos) << text;
+  EXPECT_EQ(describe_plan(make_plan({pts[0]}, "a", 38), "a", 38).find("hilbert"), std::string::npos);
+}
+
 TEST(Plan, NoPointMeetsAnImpossibleTarget) {
   const std::vector<PointResult> pts = {point("a", "x", 30, 1), point("a", "y", 31, 2)};
   const Plan p = make_plan(pts, "a", 60);

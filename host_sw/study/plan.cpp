@@ -27,10 +27,12 @@ namespace {
 std::string line(const char* what, const PointResult& r) {
   char b[512];
   std::snprintf(b, sizeof b,
-                "%s: encoder %s, rmax %d, step %g, cue %s, cache %s/%d, block %d, %d VU%s%s -> %.2f dB, "
+                "%s: encoder %s, rmax %d, step %g, cue %s, cache %s/%d, %s, %d VU%s%s -> %.2f dB, "
                 "%.1f frames/s modeled (%.2f ms), hit ratio %.1f%%, %llu raypoints\n",
                 what, r.config.encoder.c_str(), r.config.rmax, r.config.step, r.config.cue ? "on" : "off",
-                r.config.cache.c_str(), r.config.lines, r.config.block, r.config.vus, r.config.vus > 1 ? "s" : "",
+                r.config.cache.c_str(), r.config.lines,
+                r.config.order == "blocks" ? ("block " + std::to_string(r.config.block)).c_str() : "hilbert order",
+                r.config.vus, r.config.vus > 1 ? "s" : "",
                 r.config.clip ? ", rays clipped to the data" : "", r.psnr, r.modeled_fps, r.modeled_ns * 1e-6,
                 100 * r.hit_ratio, static_cast<unsigned long long>(r.raypoints));
   return b;
