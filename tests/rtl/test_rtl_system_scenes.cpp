@@ -43,9 +43,10 @@ RbcImage synthetic(const std::string& source) {
 }
 
 void compare_frame(const RbcImage& img, const Camera& cam, uint8_t threshold, uint16_t landing,
-                   const uint8_t (&materials)[4], int vus, const char* what) {
+                   const uint8_t (&materials)[4], int vus, const char* what, RayOrder order = RayOrder::kBlocks) {
   RaySettings rs;
   rs.width = rs.height = kRaysEdge;
+  rs.order = order;
   FrameRays fr = setup_rays(cam, img.nx, img.ny, img.nz, rs);
   fr.frame.threshold = threshold;
   fr.frame.landing_run = landing;
@@ -83,6 +84,16 @@ TEST(RtlSystemScenes, Ch2Surface) {
   if (!img) GTEST_SKIP() << "mricron templates not installed";
   const uint8_t mats[4] = {kOpaque, kOpaque, kInvalid, kInvalid};
   compare_frame(*img, default_camera(img->nx, img->ny, img->nz), 40, 4, mats, 2, "ch2 surface");
+}
+
+// The issue order changes which blocks the cache holds, never a result: the
+// rays along a Hilbert curve (the order of the 2x frame in docs/rtl.md).
+TEST(RtlSystemScenes, Ch2SurfaceInHilbertOrder) {
+  const RbcImage* img = ch2_image();
+  if (!img) GTEST_SKIP() << "mricron templates not installed";
+  const uint8_t mats[4] = {kOpaque, kOpaque, kInvalid, kInvalid};
+  compare_frame(*img, default_camera(img->nx, img->ny, img->nz), 40, 4, mats, 2, "ch2 surface, Hilbert order",
+                RayOrder::kHilbert);
 }
 
 TEST(RtlSystemScenes, Ch2Mip) {
