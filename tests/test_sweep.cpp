@@ -136,9 +136,9 @@ TEST_F(SweepFixture, ClockedSystemModelGivesASecondTimeAndTheSameResults) {
   for (int vus : {1, 2}) {
     c.vus = vus;
     const PointResult p = run(c);
-    EXPECT_TRUE(p.clocked_same) << vus << " VUs";
-    EXPECT_GT(p.clocked_ns, 0) << vus << " VUs";
-    EXPECT_GT(p.clocked_hit_ratio, 0);
+    EXPECT_TRUE(p.clocked.same) << vus << " VUs";
+    EXPECT_GT(p.clocked.ns, 0) << vus << " VUs";
+    EXPECT_GT(p.clocked.hit_ratio, 0);
   }
 }
 
@@ -224,10 +224,10 @@ TEST(SweepCli, ResumesAndRecordsTheCommandOfEachPoint) {
                               std::to_string(vus) + " --size 16 --threads 1 -o " + rtl_out, &log), 0) << log;
     const auto rtl = read_points(rtl_out);
     ASSERT_EQ(rtl.size(), 1u);
-    EXPECT_TRUE(rtl[0].rtl_same);
+    EXPECT_TRUE(rtl[0].rtl.same);
     EXPECT_TRUE(rtl[0].config.rtl);
-    EXPECT_GT(rtl[0].clocked_ns, 0);
-    EXPECT_GE(rtl[0].rtl_ns, rtl[0].clocked_ns) << vus << " VUs";
+    EXPECT_GT(rtl[0].clocked.ns, 0);
+    EXPECT_GE(rtl[0].rtl.ns, rtl[0].clocked.ns) << vus << " VUs";
     EXPECT_NE(rtl[0].command.find("--rtl"), std::string::npos);
   }
 }

@@ -96,10 +96,15 @@ struct InterpGram {
   }
 };
 
+const InterpGram& interp_gram() {
+  static const InterpGram g;
+  return g;
+}
+
 // Levels (cl, cu) minimising the interpolated error for the partition:
 // decoded = cl * 1 + (cu - cl) * d, a 2x2 least-squares problem in G's metric.
 BtcCode interp_code(uint16_t upper, const uint8_t v[kBlockVoxels]) {
-  static const InterpGram gram;
+  const InterpGram& gram = interp_gram();
   double one[kBlockVoxels], d[kBlockVoxels], val[kBlockVoxels];
   int nu = 0;
   for (int p = 0; p < kBlockVoxels; ++p) {
@@ -120,7 +125,7 @@ BtcCode interp_code(uint16_t upper, const uint8_t v[kBlockVoxels]) {
 // The interpolated samples' squared error of a code against the voxels, in
 // G's metric (what interp_code minimises for a fixed partition).
 double interp_error(const BtcCode& c, const uint8_t v[kBlockVoxels]) {
-  static const InterpGram gram;
+  const InterpGram& gram = interp_gram();
   double e[kBlockVoxels];
   for (int p = 0; p < kBlockVoxels; ++p) e[p] = ((c.decision >> p & 1u) ? c.cu : c.cu - c.dc) - double(v[p]);
   return gram.form(e, e);
@@ -135,7 +140,7 @@ double interp_error(const BtcCode& c, const uint8_t v[kBlockVoxels]) {
 // O(12), not the 12x12 forms interp_code evaluates; the chosen split is then
 // coded by interp_code itself, and kept only if it beats interp's own.
 BtcCode interp_search_code(const uint8_t v[kBlockVoxels]) {
-  static const InterpGram gram;
+  const InterpGram& gram = interp_gram();
   std::array<int, kBlockVoxels> order;
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return v[a] < v[b]; });

@@ -384,19 +384,19 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
   // The clocked models of the card (sim/, registered by the CLI and the
   // tests), each with its own Manhattan cache of kCacheLines, fresh per frame:
   // the HLS system model and the RTL card on its simulated PCI bus.
-  const auto run_model = [&](const std::string& name, double& ns, double& hit_ratio, bool& same) {
+  const auto run_model = [&](const std::string& name, ModelRun& m) {
     if (!has_backend(name)) return;
     BackendOptions bo;
     bo.vus = c.vus;
     auto sys = make_backend(name, bo);
     std::vector<RayResult> results;
     const RunStats st = sys->run(FrameSetup{&img, weight_table().data(), f}, out.rays.rays, results);
-    ns = st.ns();
-    hit_ratio = st.hit_ratio();
-    same = results == out.results;
+    m.ns = st.ns();
+    m.hit_ratio = st.hit_ratio();
+    m.same = results == out.results;
   };
-  if (c.clocked) run_model("hls-system", r.clocked_ns, r.clocked_hit_ratio, r.clocked_same);
-  if (c.rtl) run_model("rtl", r.rtl_ns, r.rtl_hit_ratio, r.rtl_same);
+  if (c.clocked) run_model("hls-system", r.clocked);
+  if (c.rtl) run_model("rtl", r.rtl);
   const FrameTrace trace = trace_frame(img, weight_table().data(), f, out.rays.rays, threads);
   auto cache = make_cache(parse_cache_kind(c.cache), c.lines);
   cache->invalidate();
@@ -410,16 +410,19 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
 }
 
 std::string point_json(const PointResult& r) {
-  const json j = {{"key", r.key}, {"command", r.command}, {"scene", scene_json(r.scene)},
+  json j = {{"key", r.key}, {"command", r.command}, {"scene", scene_json(r.scene)},
                   {"config", config_json(r.config)}, {"dims", {r.nx, r.ny, r.nz}}, {"psnr", r.psnr},
                   {"ssim", r.ssim}, {"psnr_rays", r.psnr_rays}, {"rays", r.rays}, {"raypoints", r.raypoints},
                   {"hits", r.hits}, {"misses", r.misses}, {"hit_ratio", r.hit_ratio}, {"modeled_ns", r.modeled_ns},
                   {"modeled_fps", r.modeled_fps}, {"golden_seconds", r.golden_seconds},
                   {"quant_psnr", r.quant_psnr}, {"raypoints_unclipped", r.raypoints_unclipped},
-                  {"clocked_ns", r.clocked_ns}, {"clocked_hit_ratio", r.clocked_hit_ratio},
-                  {"clocked_same", r.clocked_same}, {"rtl_ns", r.rtl_ns}, {"rtl_hit_ratio", r.rtl_hit_ratio},
-                  {"rtl_same", r.rtl_same}, {"truth_psnr_golden", r.truth_psnr_golden},
-                  {"truth_psnr_ref", r.truth_psnr_ref}};
+                  {"truth_psnr_golden", r.truth_psnr_golden}, {"truth_psnr_ref", r.truth_psnr_ref}};
+  // A model's fields are flat in the record: clocked_ns, clocked_hit_ratio, clocked_same, rtl_...
+  for (const auto& [prefix, m] : {std::pair<std::string, const ModelRun&>{"clocked", r.clocked}, {"rtl", r.rtl}}) {
+    j[prefix + "_ns"] = m.ns;
+    j[prefix + "_hit_ratio"] = m.hit_ratio;
+    j[prefix + "_same"] = m.same;
+  }
   return j.dump();
 }
 
@@ -447,12 +450,11 @@ PointResult point_from_json(const std::string& line) {
     r.golden_seconds = j.at("golden_seconds");
     r.quant_psnr = j.value("quant_psnr", 0.0);
     r.raypoints_unclipped = j.value("raypoints_unclipped", r.raypoints);
-    r.clocked_ns = j.value("clocked_ns", 0.0);
-    r.clocked_hit_ratio = j.value("clocked_hit_ratio", 0.0);
-    r.clocked_same = j.value("clocked_same", false);
-    r.rtl_ns = j.value("rtl_ns", 0.0);
-    r.rtl_hit_ratio = j.value("rtl_hit_ratio", 0.0);
-    r.rtl_same = j.value("rtl_same", false);
+    for (const auto& [prefix, m] : {std::pair<std::string, ModelRun&>{"clocked", r.clocked}, {"rtl", r.rtl}}) {
+      m.ns = j.value(prefix + "_ns", 0.0);
+      m.hit_ratio = j.value(prefix + "_hit_ratio", 0.0);
+      m.same = j.value(prefix + "_same", false);
+    }
     r.truth_psnr_golden = j.value("truth_psnr_golden", 0.0);
     r.truth_psnr_ref = j.value("truth_psnr_ref", 0.0);
   } catch (const json::exception& e) {

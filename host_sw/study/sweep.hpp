@@ -84,6 +84,12 @@ struct SweepConfig {
   bool truth = false;    // also measure golden and ref against the scene's analytic truth
 };
 
+// One frame of a clocked model of the card, beside golden.
+struct ModelRun {
+  double ns = 0, hit_ratio = 0;
+  bool same = false;  // its results equal golden's, ray for ray
+};
+
 struct PointResult {
   SceneSpec scene;
   SweepConfig config;
@@ -97,12 +103,9 @@ struct PointResult {
   double golden_seconds = 0;   // golden's software time for the frame (host, informative)
   double quant_psnr = 0;       // offset_bits/weight_bits: quantised ref against exact ref (else 0)
   uint64_t raypoints_unclipped = 0;  // clip: what the same frame costs without clipping
-  // clocked: the clocked system model's frame (0 = not run or not registered).
-  double clocked_ns = 0, clocked_hit_ratio = 0;
-  bool clocked_same = false;   // its results equal golden's, ray for ray
-  // rtl: the Verilog card's frame, host traffic on the bus included (0 = not run or not registered).
-  double rtl_ns = 0, rtl_hit_ratio = 0;
-  bool rtl_same = false;
+  // clocked: the clocked system model's frame; rtl: the Verilog card's, host
+  // traffic on the bus included (ns 0 = not run or not registered).
+  ModelRun clocked, rtl;
   // truth: PSNR of golden and of ref against the analytic truth (0 = not measured).
   double truth_psnr_golden = 0, truth_psnr_ref = 0;
   // The composed frames (not in the JSON record; `rbcvr sweep --images` writes them).

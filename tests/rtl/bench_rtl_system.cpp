@@ -37,10 +37,11 @@ struct Frame {
   std::vector<RayParams> rays;
 };
 
-// "far" issues its rays in 8x8 screen blocks (Table1Settings), "far-b2" in
-// 2x2 blocks, "far-hilbert" along a Hilbert curve (RayOrder::kHilbert): the
-// same rays and results, another order, so another hit ratio.
-const char* kFrames[] = {"mip", "far", "far-b2", "far-hilbert"};
+// "far" issues its rays in 8x8 screen blocks (Table1Settings), "far-bN" in
+// N x N blocks (1x1 blocks are scanlines), "far-hilbert" along a Hilbert
+// curve (RayOrder::kHilbert): the same rays and results, another order, so
+// another hit ratio (docs/rtl.md, the orders measured).
+const char* kFrames[] = {"mip", "far", "far-b2", "far-hilbert", "far-b1", "far-b4", "far-b16"};
 
 const Frame* get_frame(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Frame>> cache;
@@ -166,7 +167,7 @@ BENCHMARK(BM_RtlSystem)
     ->Args({1, 2, 0, 8, 8, 0})
     ->Args({1, 2, 0, 0, 5, 0})
     ->Args({1, 2, 0, 0, 5, 1})
-    ->ArgsProduct({{2, 3}, {2}, {0}, {0}, {8}, {0, 1}})
+    ->ArgsProduct({{2, 3, 4, 5, 6}, {2}, {0}, {0}, {8}, {0, 1}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
