@@ -38,3 +38,4 @@ endif()
 
 # Issue 14: the same commands on two MPI ranks (registered only with MPI and mpirun).
 add_subdirectory(scale)
+add_subdirectory(docs)

@@ -25,18 +25,24 @@ struct Table1Args {
   int threshold = kSurfaceThreshold, landing = kSurfaceLandingRun;
   double step = 0.95;
   bool clocked = false;
+  bool rtl = false;
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
 };
 
-// The clocked system back end ("hls-system": one or two clocked VUs, the
-// Manhattan cache, PCI burst fills) on the same views, beside the paper's
-// transaction-level model, so the two performance models can be compared.
-// It goes through the VuBackend door like any model, and reads the run's
-// clocks from the RunStats it returns.
-std::string clocked_markdown(const RbcImage& img, const Table1Result& t) {
-  std::string md = "\n## Clocked HLS system vs transaction-level model (Manhattan cache, 33 MHz)\n\n"
-                   "| view | VUs | clocks | clocked [ms] | clocked [Hz] | hit ratio | model [ms] | model [Hz] |\n"
-                   "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+// The board's clocked system model ("hls-system": one or two clocked VUs,
+// the board's cache controller, PCI burst fills) on the same views, beside
+// the paper's transaction-level model, and with --rtl the board itself
+// co-simulated on its PCI bus ("rtl": every ray write, result read and fill
+// on the bus), so the performance models are read against the card. Each
+// goes through the VuBackend door like any model, and its clocks come from
+// the RunStats it returns.
+std::string clocked_markdown(const RbcImage& img, const Table1Result& t, bool rtl) {
+  if (rtl && !has_backend("rtl")) throw Error("table1 --rtl: this rbcvr was built without the Verilator models");
+  std::string md = "\n## The board: clocked system model" + std::string(rtl ? ", co-simulated RTL" : "") +
+                   " and transaction-level model (Manhattan cache, 33 MHz)\n\n"
+                   "| view | VUs | clocks | clocked [ms] | clocked [Hz] | hit ratio | model [ms] | model [Hz] |" +
+                   std::string(rtl ? " board RTL [ms] | RTL [Hz] | clocked / RTL |" : "") + "\n|---|---:|---:|---:|---:|---:|---:|---:|" +
+                   std::string(rtl ? "---:|---:|---:|" : "") + "\n";
   for (const ViewResult& v : t.rows) {
     FrameRays fr = setup_rays(v.camera, img.nx, img.ny, img.nz, t.settings.rays);
     fr.frame.threshold = v.frame.threshold;
@@ -45,15 +51,25 @@ std::string clocked_markdown(const RbcImage& img, const Table1Result& t) {
     const CacheResult& model = v.cache(CacheKind::kManhattan);
     for (int vus = 1; vus <= 2; ++vus) {
       // A fresh back end: its cache starts invalid, as the model's does.
-      auto backend = make_backend("hls-system", {.vus = vus});
-      std::vector<RayResult> results;
-      const RunStats st = backend->run(FrameSetup{&img, weight_table().data(), fr.frame}, fr.rays, results);
+      const auto run = [&](const char* name) {
+        auto backend = make_backend(name, {.vus = vus});
+        std::vector<RayResult> results;
+        return backend->run(FrameSetup{&img, weight_table().data(), fr.frame}, fr.rays, results);
+      };
+      const RunStats st = run("hls-system");
       const FrameTiming& ft = vus == 1 ? model.one_vu : model.two_vu;
       char row[256];
-      std::snprintf(row, sizeof row, "| %s | %d | %llu | %.1f | %.2f | %.1f%% | %.1f | %.2f |\n", v.name.c_str(), vus,
+      std::snprintf(row, sizeof row, "| %s | %d | %llu | %.1f | %.2f | %.1f%% | %.1f | %.2f |", v.name.c_str(), vus,
                     static_cast<unsigned long long>(st.clocks), st.ns() * 1e-6, st.clocks ? 1e9 / st.ns() : 0.0,
                     100.0 * st.hit_ratio(), ft.ns * 1e-6, ft.frame_rate_hz());
       md += row;
+      if (rtl) {
+        const RunStats rt = run("rtl");
+        std::snprintf(row, sizeof row, " %.1f | %.2f | %.3f |", rt.ns() * 1e-6, rt.clocks ? 1e9 / rt.ns() : 0.0,
+                      rt.clocks ? st.ns() / rt.ns() : 0.0);
+        md += row;
+      }
+      md += "\n";
     }
   }
   return md;
@@ -86,7 +102,7 @@ int run_table1_cmd(const Table1Args& a) {
   validate_settings(s.rays);
   const Table1Result t = run_table1(scene.image, weight_table().data(), source, s);
   std::string md = table1_markdown(t);
-  if (a.clocked) md += clocked_markdown(scene.image, t);
+  if (a.clocked || a.rtl) md += clocked_markdown(scene.image, t, a.rtl);
   std::fputs(md.c_str(), stdout);
   if (!a.prefix.empty()) {
     write_file_atomic(a.prefix + ".json", table1_json(t));
@@ -123,6 +139,9 @@ const Registration reg{
       sub.add_flag("--clocked", a->clocked,
                    "also run the clocked system back end (hls-system, 1 and 2 VUs) on both views, beside the "
                    "transaction-level model");
+      sub.add_flag("--rtl", a->rtl,
+                   "also co-simulate the board (rtl: the Verilog devices on the simulated PCI bus, 1 and 2 VUs) on "
+                   "both views beside the clocked model (implies --clocked; minutes)");
       return [a] { return run_table1_cmd(*a); };
     }};
 

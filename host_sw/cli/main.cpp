@@ -1,6 +1,7 @@
 // rbcvr: one tool, one subcommand per job (encode, render, compose, ...).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 
@@ -74,6 +75,11 @@ int run_command(CLI::App& app, int argc, char** argv, std::function<int()>& run,
     std::fprintf(stderr, "rbcvr: error: %s\n", e.what());
     return 1;
   }
+  // RBCVR_PARSE_ONLY=1: check the command line (every option, value and
+  // range) and stop before any work: the docs' test runs each documented
+  // command this way, so a renamed option fails it.
+  const char* parse_only = std::getenv("RBCVR_PARSE_ONLY");
+  if (parse_only && *parse_only && std::string(parse_only) != "0") return 0;
   try {
     return run ? run() : 0;
   } catch (const rbcvr::Error& e) {

@@ -306,11 +306,6 @@ double image_psnr(const Image8& a, const Image8& b) {
   return capped(psnr(plane_from_u8(a.data.data(), a.width, a.height), plane_from_u8(b.data.data(), b.width, b.height)));
 }
 
-bool has_backend(const std::string& name) {
-  for (const std::string& n : backend_names())
-    if (n == name) return true;
-  return false;
-}
 }  // namespace
 
 PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& backend, int threads) {

@@ -29,6 +29,8 @@ std::vector<std::string> backend_names() {
   return names;
 }
 
+bool has_backend(const std::string& name) { return registry().count(name) != 0; }
+
 std::string backend_summary(const std::string& name) {
   auto it = registry().find(name);
   return it == registry().end() ? std::string() : it->second.summary;

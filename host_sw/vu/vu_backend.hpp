@@ -62,6 +62,8 @@ void register_backend(const std::string& name, const std::string& summary, Backe
 // Builds a registered back end; throws naming the unknown one and the known ones.
 std::unique_ptr<VuBackend> make_backend(const std::string& name, const BackendOptions& options = {});
 std::vector<std::string> backend_names();
+// Whether `name` is registered (the RTL back ends exist only in builds with Verilator).
+bool has_backend(const std::string& name);
 std::string backend_summary(const std::string& name);
 
 // The checks every back end makes before it runs: the frame fits the image
