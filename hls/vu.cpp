@@ -174,37 +174,33 @@ void Vu::tick(const VuIn& in) {
 #pragma HLS BIND_STORAGE variable=sram_ type=ram_2p impl=lutram
   const Regs& q = q_;
   Regs d = q_;
+  // The blocks in the order their writes to d take precedence (a start's
+  // load of the new ray overrides the address sequencer's and the retire's
+  // updates of the old one), each named after its module in rtl/vu.
+  grey_proc(q, d, in);
+  addr_seq(q, d, in);
+  // rbcvr_ray_ctrl and rbcvr_vu_result: the ray ends when nothing is being
+  // fetched and the pipeline has drained (the retire above is the last
+  // stage-3 raypoint's), into a result register that is empty or emptied by
+  // this clock's transfer.
+  const bool busy = q.st0.valid || q.st1.valid || q.st2.valid || q.st3.valid;
+  const RayEdge edge = ray_ctrl(q.ray, d.ray, q.regs.pending, q.req_valid || q.outstanding, busy,
+                                result_free(q.res, in.res_ready), q.regs.sh_id);
+  vu_result(q.res, d.res, in.res_ready, edge.ending, q.ray.id, q.acc, q.opq, q.landed, q.count);
+  if (edge.start) addr_seq_start(q, d);
+  // rbcvr_vu_regs (after the SRAM read above; a start swaps the banks).
+  host_regs(q.regs, d.regs, in, edge.start, sram_);
+  q_ = d;
+}
 
-  // ---------------- Retire (RT): stage 3 leaves the pipeline ----------------
-  if (q.st3.valid && q.st3.r > q.limit) {  // r <= limit: beyond the landing run, squashed
-    d.count[kStatVisited] = q.count[kStatVisited] + 1;
-    if (q.st3.empty) {
-      d.count[kStatEmpty] = q.count[kStatEmpty] + 1;
-    } else if (q.st3.discard) {
-      d.count[kStatDiscarded] = q.count[kStatDiscarded] + 1;
-    } else if (q.st3.below) {
-      d.count[kStatBelow] = q.count[kStatBelow] + 1;
-    } else {
-      d.count[kStatFull] = q.count[kStatFull] + 1;
-      if (!q.st3.opaque) {
-        d.acc[q.st3.tag.to_int()] = sat_add(q.acc[q.st3.tag.to_int()], q.st3.i);
-      } else {
-        if (q.st3.i > q.opq) d.opq = q.st3.i;
-        if (!q.landed) {
-          // The landing run counts raypoints after this one: those issued with
-          // r >= r_land - L are inside it, so the limit is max(0, r_land - L - 1).
-          d.landed = true;
-          const sintw<14> lim = q.st3.r - q.regs.landing - 1;
-          d.limit = lim < 0 ? cnt_t(0) : cnt_t(lim);
-        }
-      }
-    }
-  }
-
-  // ---------------- The shared multiplier (G2 pass 1 / G3 pass 2) ----------
+// rbcvr_grey_proc: retire (RT) of stage 3, the one multiplier shared by G2's
+// pass 1 and G3's pass 2, and the stages' shift.
+void Vu::grey_proc(const Regs& q, Regs& d, const VuIn& in) {
+  retire(q, d);
   const bool pass1 = q.st1.valid && !q.st1.empty && !q.st1.discard;
   const bool pass2 = q.st2.valid && !q.st2.empty && !q.st2.discard && !q.st2.below;
   if (pass1 && pass2) d.err_mult_hazard = true;
+  // rbcvr_mul8r.
   const grey_t mul_a = pass2 ? q.st2.c : grey_t(in.prom_data);
   const grey_t mul_b = pass2 ? q.st2.cue : q.st1.dc;
   const grey_t product = mul8r(mul_a, mul_b);
@@ -223,8 +219,40 @@ void Vu::tick(const VuIn& in) {
 
   // G1: waiting for the PROM.
   d.st1 = q.st0;
+}
 
-  // ---------------- Address sequencer and G0 --------------------------------
+// RT: stage 3 leaves the pipeline into the counters, the accumulators, the
+// opaque maximum and the landing run.
+void Vu::retire(const Regs& q, Regs& d) {
+  if (!q.st3.valid || q.st3.r <= q.limit) return;  // r <= limit: beyond the landing run, squashed
+  d.count[kStatVisited] = q.count[kStatVisited] + 1;
+  if (q.st3.empty) {
+    d.count[kStatEmpty] = q.count[kStatEmpty] + 1;
+  } else if (q.st3.discard) {
+    d.count[kStatDiscarded] = q.count[kStatDiscarded] + 1;
+  } else if (q.st3.below) {
+    d.count[kStatBelow] = q.count[kStatBelow] + 1;
+  } else {
+    d.count[kStatFull] = q.count[kStatFull] + 1;
+    if (!q.st3.opaque) {
+      d.acc[q.st3.tag.to_int()] = sat_add(q.acc[q.st3.tag.to_int()], q.st3.i);
+    } else {
+      if (q.st3.i > q.opq) d.opq = q.st3.i;
+      if (!q.landed) {
+        // The landing run counts raypoints after this one: those issued with
+        // r >= r_land - L are inside it, so the limit is max(0, r_land - L - 1).
+        d.landed = true;
+        const sintw<14> lim = q.st3.r - q.regs.landing - 1;
+        d.limit = lim < 0 ? cnt_t(0) : cnt_t(lim);
+      }
+    }
+  }
+}
+
+// rbcvr_addr_seq: the element response's skip code reads the increment SRAM
+// into the next position, F and counter, and the next request is registered;
+// the element goes to G0 (rbcvr_prom_if). Then the request handshake.
+void Vu::addr_seq(const Regs& q, Regs& d, const VuIn& in) {
   d.st0.valid = false;
   if (in.rsp_valid && !q.outstanding) d.err_protocol = true;
   if (in.rsp_valid && q.outstanding) {
@@ -252,62 +280,53 @@ void Vu::tick(const VuIn& in) {
       d.req_z = nz.slc<8>(16);
       d.req_addr = element_address(q.regs.base, q.regs.bx, q.regs.by, q.regs.bz, d.req_x, d.req_y, d.req_z);
     }
-
-    // G0: decode the element into stage 0 and assemble the weight address.
-    Stage g;
-    g.valid = true;
-    g.empty = ec.empty;
-    g.discard = ec.discard;
-    g.below = false;
-    g.opaque = ec.opaque;
-    g.tag = ec.tag;
-    g.cu = e.slc<8>(0);
-    g.dc = e.slc<8>(8);
-    g.c = 0;
-    g.i = 0;
-    g.cue = q.f.slc<8>(8);
-    g.r = q.r;
-    d.st0 = g;
-    d.prom_addr = weight_address(e, q.px, q.py, q.pz);
+    prom_if(q, d, e, ec);
   }
-  // Request handshake.
   if (q.req_valid && in.req_ready) {
     d.req_valid = false;
     d.outstanding = true;
   }
+}
 
-  // ---------------- Result port and ray end / start -------------------------
-  // The ray ends when nothing is being fetched and the pipeline has drained
-  // (the retire above is the last stage-3 raypoint's), into a result register
-  // that is empty or emptied by this clock's transfer.
-  const bool busy = q.st0.valid || q.st1.valid || q.st2.valid || q.st3.valid;
-  const RayEdge edge = ray_ctrl(q.ray, d.ray, q.regs.pending, q.req_valid || q.outstanding, busy,
-                                result_free(q.res, in.res_ready), q.regs.sh_id);
-  vu_result(q.res, d.res, in.res_ready, edge.ending, q.ray.id, q.acc, q.opq, q.landed, q.count);
-  if (edge.start) {
-    // Start: the shadow set becomes the active ray (host_regs swaps the banks).
-    d.octant = q.regs.sh_octant;
-    d.px = q.regs.sh_x;
-    d.py = q.regs.sh_y;
-    d.pz = q.regs.sh_z;
-    d.f = q.regs.sh_f;
-    d.r = q.regs.sh_n;
-    d.limit = 0;
-    d.landed = false;
-    d.opq = 0;
-    for (int t = 0; t < kMaterialsHw; ++t) d.acc[t] = 0;
-    for (int k = 0; k < kStatCounters; ++k) d.count[k] = 0;
-    d.req_valid = q.regs.sh_n > 0;
-    d.req_x = q.regs.sh_x.slc<8>(16);
-    d.req_y = q.regs.sh_y.slc<8>(16);
-    d.req_z = q.regs.sh_z.slc<8>(16);
-    d.req_addr = element_address(q.regs.base, q.regs.bx, q.regs.by, q.regs.bz, d.req_x, d.req_y, d.req_z);
-  }
+// rbcvr_prom_if (G0): the element decoded into stage 0, the weight address
+// assembled into the PROM address register.
+void Vu::prom_if(const Regs& q, Regs& d, const elem_t& e, const ElemClass& ec) {
+  Stage g;
+  g.valid = true;
+  g.empty = ec.empty;
+  g.discard = ec.discard;
+  g.below = false;
+  g.opaque = ec.opaque;
+  g.tag = ec.tag;
+  g.cu = e.slc<8>(0);
+  g.dc = e.slc<8>(8);
+  g.c = 0;
+  g.i = 0;
+  g.cue = q.f.slc<8>(8);
+  g.r = q.r;
+  d.st0 = g;
+  d.prom_addr = weight_address(e, q.px, q.py, q.pz);
+}
 
-  // ---------------- Host register port (after the SRAM read above) ----------
-  host_regs(q.regs, d.regs, in, edge.start, sram_);
-
-  q_ = d;
+// rbcvr_addr_seq at a start: the shadow set becomes the active ray (host_regs
+// swaps the banks) and its first request is registered.
+void Vu::addr_seq_start(const Regs& q, Regs& d) {
+  d.octant = q.regs.sh_octant;
+  d.px = q.regs.sh_x;
+  d.py = q.regs.sh_y;
+  d.pz = q.regs.sh_z;
+  d.f = q.regs.sh_f;
+  d.r = q.regs.sh_n;
+  d.limit = 0;
+  d.landed = false;
+  d.opq = 0;
+  for (int t = 0; t < kMaterialsHw; ++t) d.acc[t] = 0;
+  for (int k = 0; k < kStatCounters; ++k) d.count[k] = 0;
+  d.req_valid = q.regs.sh_n > 0;
+  d.req_x = q.regs.sh_x.slc<8>(16);
+  d.req_y = q.regs.sh_y.slc<8>(16);
+  d.req_z = q.regs.sh_z.slc<8>(16);
+  d.req_addr = element_address(q.regs.base, q.regs.bx, q.regs.by, q.regs.bz, d.req_x, d.req_y, d.req_z);
 }
 
 }  // namespace hls

@@ -294,6 +294,13 @@ class Vu {
     bool err_mult_hazard, err_protocol;
   };
 
+  // The blocks of one clock edge, each named after its module in rtl/vu.
+  void grey_proc(const Regs& q, Regs& d, const VuIn& in);
+  void retire(const Regs& q, Regs& d);
+  void addr_seq(const Regs& q, Regs& d, const VuIn& in);
+  void prom_if(const Regs& q, Regs& d, const elem_t& e, const ElemClass& ec);
+  void addr_seq_start(const Regs& q, Regs& d);
+
   Regs q_;
   IncSram sram_;  // written by the host port
 };
