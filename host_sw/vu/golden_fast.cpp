@@ -80,23 +80,22 @@ RayResult one_ray(const FastImage& img, const uint8_t* weights, const FrameParam
         ++n.discarded;
       } else if (cu < thr) {
         ++n.below;
-      } else if (prop == kOpaque && o.landed && cu >= dc && cu - dc >= thr && ((cu * cue + 128) >> 8) <= o.opaque) {
+      } else if (prop == kOpaque && o.landed && cu >= dc && cu - dc >= thr && mul8r(cu, cue) <= o.opaque) {
         ++n.full;
       } else {
         int32_t c = int32_t(cu);
         if (dc) {
           const uint32_t x0 = (px >> kFracBits) & 1u;
           const uint32_t a = (px >> 12) & 0xFu, b = (py >> 12) & 0xFu, g = (pz >> 12) & 0xFu;
-          c -= int32_t((weights[weight_address(element::corners(e, x0), a, b, g)] * dc + 128) >> 8);
+          c -= int32_t(mul8r(weights[weight_address(element::corners(e, x0), a, b, g)], dc));
         }
         if (c < int32_t(thr)) {
           ++n.below;
         } else {
           ++n.full;
-          const uint32_t i = (uint32_t(c) * cue + 128) >> 8;
+          const uint32_t i = mul8r(uint32_t(c), cue);
           if (prop == kTranslucent) {
-            const uint32_t sum = o.acc[t] + i;
-            o.acc[t] = sum > kAccMax ? kAccMax : sum;
+            o.acc[t] = sat_add(o.acc[t], i);
           } else {
             if (i > o.opaque) o.opaque = uint8_t(i);
             if (!o.landed) {

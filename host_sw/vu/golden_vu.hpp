@@ -25,6 +25,13 @@ struct NoObserver {
 // 8.16 bits and wrap, the depth-cue multiplier sees bits 15:8 of F.
 inline constexpr uint32_t kPositionMask = 0xFFFFFFu;
 
+// The greyvalue processor's two arithmetic blocks, under the names they have
+// in hls/vu.hpp (hls::mul8r, hls::sat_add) and rtl (rbcvr_mul8r.v,
+// rbcvr_fit_mul8r2.v): the 8x8 multiplier with rounding, (a*b + 128) >> 8,
+// and the 20-bit saturating accumulate.
+inline constexpr uint32_t mul8r(uint32_t a, uint32_t b) { return (a * b + 128) >> 8; }
+inline constexpr uint32_t sat_add(uint32_t acc, uint32_t i) { return acc + i > kAccMax ? kAccMax : acc + i; }
+
 template <class Observer = NoObserver>
 RayResult golden_ray(const RbcImage& img, const uint8_t* weights, const FrameParams& f,
                      const RayParams& ray, Observer&& observe = Observer{}) {
@@ -55,7 +62,7 @@ RayResult golden_ray(const RbcImage& img, const uint8_t* weights, const FramePar
         ++out.count.discarded;
       } else {
         const uint32_t w = weights[weight_address(element::corners(e, x & 1u), a, b, g)];
-        const int32_t c = int32_t(element::cu(e)) - int32_t((w * element::dc(e) + 128) >> 8);
+        const int32_t c = int32_t(element::cu(e)) - int32_t(mul8r(w, element::dc(e)));
         if (c < int32_t(f.threshold)) {
           cls = RaypointClass::kBelow;
           ++out.count.below;
@@ -63,10 +70,9 @@ RayResult golden_ray(const RbcImage& img, const uint8_t* weights, const FramePar
           cls = RaypointClass::kFull;
           ++out.count.full;
           const uint32_t cue = (fq >> 8) & 0xFFu;
-          const uint32_t i = (uint32_t(c) * cue + 128) >> 8;
+          const uint32_t i = mul8r(uint32_t(c), cue);
           if (prop == kTranslucent) {
-            const uint32_t sum = out.acc[t] + i;
-            out.acc[t] = sum > kAccMax ? kAccMax : sum;
+            out.acc[t] = sat_add(out.acc[t], i);
           } else {
             if (i > out.opaque) out.opaque = uint8_t(i);
             if (!out.landed) {
