@@ -64,13 +64,8 @@ struct Table1Result {
   std::vector<ViewResult> sweep;  // far .. walk-through
 };
 
-// The views: the far view frames the whole volume (default_camera); the
-// magnified view looks at the same target from the same side with a 2.5x
-// narrower field; the sweep moves the eye from twice the far distance to the
-// volume's centre, looking the same way.
-Camera far_view(int nx, int ny, int nz);
-Camera magnified_view(int nx, int ny, int nz);
-std::vector<Camera> sweep_views(int nx, int ny, int nz, int steps);
+// The views (far_view, magnified_view, sweep_views) are the camera presets
+// of host_sw/render/camera.hpp.
 
 ViewResult measure_view(const RbcImage& img, const uint8_t* weights, const std::string& name, const Camera& cam,
                         const Table1Settings& s);

@@ -587,4 +587,32 @@ void setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& s,
   setup_rays_into(cam, nx, ny, nz, s, true, out);
 }
 
+Camera far_view(int nx, int ny, int nz) { return default_camera(nx, ny, nz); }
+
+Camera magnified_view(int nx, int ny, int nz) {
+  Camera c = default_camera(nx, ny, nz);
+  c.fov_deg /= 2.5;  // a magnified portion of the same picture (paper figure 14b)
+  return c;
+}
+
+std::vector<Camera> sweep_views(int nx, int ny, int nz, int steps) {
+  if (steps < 2) throw Error("camera presets: sweep steps " + std::to_string(steps) + " must be at least 2");
+  const Camera far = far_view(nx, ny, nz);
+  const glm::dvec3 centre = far.target;
+  const glm::dvec3 back = glm::normalize(far.eye - far.target);
+  const double d_far = glm::length(far.eye - far.target);
+  std::vector<Camera> out;
+  for (int i = 0; i < steps; ++i) {
+    // Eye distance from the centre 2 * d_far * (1 - u)^2: quadratic, so the
+    // steps are dense near and inside the volume, where the hit ratio changes.
+    const double u = double(i) / (steps - 1);
+    const double d = 2 * d_far * (1 - u) * (1 - u);
+    Camera c = far;
+    c.eye = centre + back * d;
+    c.target = c.eye - back;  // looking the same way, also from inside
+    out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace rbcvr

@@ -59,6 +59,15 @@ void validate_settings(const RaySettings& settings);
 // the MNI templates) that is the face, upright, as seen by someone facing it.
 Camera default_camera(int nx, int ny, int nz);
 
+// The paper's views (figure 14, Table 1), used by table1, the sweep's scenes
+// and the benchmarks: the far view frames the whole volume (default_camera);
+// the magnified view looks at the same target from the same side with a 2.5x
+// narrower field; the sweep moves the eye from twice the far distance to the
+// volume's centre, looking the same way (steps >= 2).
+Camera far_view(int nx, int ny, int nz);
+Camera magnified_view(int nx, int ny, int nz);
+std::vector<Camera> sweep_views(int nx, int ny, int nz, int steps);
+
 FrameRays setup_rays(const Camera& cam, int nx, int ny, int nz, const RaySettings& settings);
 // The same into `out`, whose memory is reused (a walk-through or a viewer
 // renders frame after frame into one FrameRays without allocating).
