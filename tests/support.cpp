@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/vu/golden_backend.hpp"
 #include "sim/hls_backend.hpp"
 
@@ -76,6 +77,38 @@ int run_command(const std::string& cmd, std::string* log) {
   const int status = ::pclose(pipe);
   if (log) *log = out;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+BallFrame ball_frame() {
+  const int n = 32;
+  ShadedScene scene{Volume8(n, n, n), Volume8(n, n, n)};
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        if ((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16) < 100) scene.intensity(x, y, z) = 180;
+  BallFrame b;
+  b.img = encode_rbc(scene, 3);
+  b.frame.map = b.img.map;
+  b.frame.threshold = 100;
+  b.frame.landing_run = 4;
+  for (int j = 0; j < 24; ++j)
+    for (int i = 0; i < 24; ++i) {
+      RayParams r;
+      r.id = uint32_t(j * 24 + i);
+      r.X = uint32_t(4 + i) << 16;
+      r.Y = uint32_t(4 + j) << 16;
+      r.Z = 0x8000;
+      r.dX = 0x0400;
+      r.dY = 0x0200;
+      r.dZ = 0xF333;
+      r.N = 30;
+      r.F0 = 0xFFFF;
+      r.dF = -0x400;
+      r.octant = octant_of(r.dX, r.dY, r.dZ);
+      skip_table(r.dX, r.dY, r.dZ, r.m);
+      b.rays.push_back(r);
+    }
+  return b;
 }
 
 }  // namespace rbcvr::test

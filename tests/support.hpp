@@ -3,9 +3,11 @@
 #pragma once
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "host_sw/common/error.hpp"
 #include "host_sw/formats/rbc_format.hpp"
+#include "host_sw/formats/vu_types.hpp"
 
 namespace rbcvr::test {
 
@@ -30,6 +32,16 @@ void for_each_voxel_radius(int n, double c, F&& f) {
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) f(x, y, z, std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c)));
 }
+
+// The timing suites' traced frame: a ball (radius 10, intensity 180) in a
+// 32^3 volume, threshold 100, landing run 4, and 24 x 24 parallel oblique
+// rays of 30 raypoints through it.
+struct BallFrame {
+  RbcImage img;
+  FrameParams frame;
+  std::vector<RayParams> rays;
+};
+BallFrame ball_frame();
 
 // The message of the rbcvr::Error that f() throws, or "(no error)".
 template <class F>

@@ -9,6 +9,7 @@
 #include "host_sw/perf/timing_model.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "tables/weight_table.hpp"
+#include "tests/support.hpp"
 
 using namespace rbcvr;
 
@@ -70,35 +71,10 @@ TEST(FrameBounds, RejectsParametersOutOfRange) {
 // less than the compulsory misses (each from a cold cache), and the model's
 // fill time on the bus is never below the compulsory fills at the same fill.
 TEST(FrameBounds, NoCacheBeatsTheCompulsoryMisses) {
-  const int n = 32;
-  ShadedScene scene{Volume8(n, n, n), Volume8(n, n, n)};
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x)
-        if ((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16) < 100) scene.intensity(x, y, z) = 180;
-  const RbcImage img = encode_rbc(scene, 3);
-  FrameParams f;
-  f.map = img.map;
-  f.threshold = 100;
-  f.landing_run = 4;
-  std::vector<RayParams> rays;
-  for (int j = 0; j < 24; ++j)
-    for (int i = 0; i < 24; ++i) {
-      RayParams r;
-      r.id = uint32_t(j * 24 + i);
-      r.X = uint32_t(4 + i) << 16;
-      r.Y = uint32_t(4 + j) << 16;
-      r.Z = 0x8000;
-      r.dX = 0x0400;
-      r.dY = 0x0200;
-      r.dZ = 0xF333;
-      r.N = 30;
-      r.F0 = 0xFFFF;
-      r.dF = -0x400;
-      r.octant = octant_of(r.dX, r.dY, r.dZ);
-      skip_table(r.dX, r.dY, r.dZ, r.m);
-      rays.push_back(r);
-    }
+  const test::BallFrame ball = test::ball_frame();
+  const RbcImage& img = ball.img;
+  const FrameParams& f = ball.frame;
+  const std::vector<RayParams>& rays = ball.rays;
   const FrameTrace t = trace_frame(img, weight_table().data(), f, rays, 1);
   BoundsParams p;
   p.fill_bus_clocks = 15;  // the transaction model's 450 ns fill
