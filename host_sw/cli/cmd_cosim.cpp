@@ -8,6 +8,7 @@
 // the clocks, modeled time, hit ratio and bus cycles are printed.
 #ifdef RBCVR_HAVE_RTL
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 
@@ -65,6 +66,7 @@ int run_cosim(const CosimArgs& a) {
 
   std::vector<RayResult> got;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   if (a.lockstep) {
     sim::LockstepOptions lo;
     lo.rtl_seed = a.seed ? a.seed : 1;
@@ -127,8 +129,12 @@ int run_cosim(const CosimArgs& a) {
                   static_cast<unsigned long long>(st.memory_disconnects),
                   static_cast<unsigned long long>(st.memory_wait_states),
                   static_cast<unsigned long long>(st.gnt_removals));
-    std::printf("co-simulation: %.2f s wall, %.2f M clocks/s, %.0f rays/s\n", wall,
-                wall > 0 ? double(st.clocks) / wall * 1e-6 : 0.0, wall > 0 ? double(tv.rays.size()) / wall : 0.0);
+    // CPU seconds beside wall: on a shared machine the wall time is mostly
+    // other people's work, the CPU time is this run's.
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::printf("co-simulation: %.2f s wall, %.2f s CPU, %.2f M clocks/s (%.2f M clocks per CPU second), %.0f rays/s\n",
+                wall, cpu, wall > 0 ? double(st.clocks) / wall * 1e-6 : 0.0,
+                cpu > 0 ? double(st.clocks) / cpu * 1e-6 : 0.0, wall > 0 ? double(tv.rays.size()) / wall : 0.0);
   }
   if (!a.out.empty()) write_file_atomic(a.out, pack_results(got));
 

@@ -1,5 +1,6 @@
 #include "sim/pci/pci_bus.hpp"
 
+#include <bit>
 #include <stdexcept>
 
 namespace rbcvr::pci {
@@ -24,17 +25,21 @@ int Bus::add_agent(const std::string& name) {
   return int(names_.size()) - 1;
 }
 
-Signals Bus::resolve(const std::vector<Drive>& drives) {
-  if (drives.size() != names_.size()) throw std::invalid_argument("pci::Bus: one drive per agent");
+Signals Bus::resolve(const std::vector<Drive>& drives) { return resolve(drives.data(), drives.size()); }
+
+Signals Bus::resolve(const Drive* drives, size_t n) {
+  if (n != names_.size()) throw std::invalid_argument("pci::Bus: one drive per agent");
   Signals s;
   s.ad = ad_keep_;
   s.cbe = cbe_keep_;
   s.par = par_keep_;
-  for (int a = 0; a < int(drives.size()); ++a) {
+  for (int a = 0; a < int(n); ++a) {
     const Drive& d = drives[size_t(a)];
-    for (int l = 0; l < kLineCount; ++l) {
+    // Only the lines this agent enables, lowest first (the order the
+    // conflicts are recorded in): most agents drive nothing most clocks.
+    for (unsigned oe = d.oe & ((1u << kLineCount) - 1); oe != 0; oe &= oe - 1) {
+      const int l = std::countr_zero(oe);
       const Line line = Line(l);
-      if (!d.drives(line)) continue;
       int8_t& who = s.driver[l];
       if (who == kNobody) {
         who = int8_t(a);

@@ -6,6 +6,7 @@
 // enabling one line in the same clock is contention: the line's driver
 // becomes kSeveral and the conflict is recorded.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ class Bus {
 
   // The bus of the next clock (clock() counts them from 0).
   Signals resolve(const std::vector<Drive>& drives);
+  Signals resolve(const Drive* drives, size_t n);  // the same, from an array (no vector per clock)
   uint64_t clock() const { return clock_; }
   const std::vector<Conflict>& conflicts() const { return conflicts_; }
 

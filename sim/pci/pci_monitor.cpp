@@ -1,6 +1,7 @@
 #include "sim/pci/pci_monitor.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 namespace rbcvr::pci {
@@ -89,7 +90,13 @@ Monitor::AgentStats& Monitor::agent(int a) {
 
 void Monitor::clock(const Signals& s, const std::vector<bool>& gnt_n) {
   // ---- Lines --------------------------------------------------------------
-  for (int l = 0; l < kLineCount; ++l) {
+  // Every line rule needs a line whose driver changed since the previous
+  // clock (contention: to kSeveral; turnaround: agent to agent; released:
+  // agent to nobody), or no previous clock: with the same drivers as before
+  // (most clocks) there is nothing to check.
+  const bool drivers_changed =
+      !have_prev_ || std::memcmp(s.driver, p_.driver, sizeof s.driver) != 0;
+  for (int l = 0; drivers_changed && l < kLineCount; ++l) {
     const Line line = Line(l);
     if (s.driver[l] == kSeveral && !(have_prev_ && p_.driver[l] == kSeveral))
       flag(Rule::kContention, std::string(line_name(line)) + " driven by two agents");

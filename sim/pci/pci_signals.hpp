@@ -53,8 +53,17 @@ inline bool is_write_command(uint8_t c) { return (c & 1u) != 0; }  // every writ
 
 // PAR: even parity over AD[31:0] and C/BE#[3:0] (the number of ones on the 37
 // lines including PAR is even).
+// Folded with XOR rather than std::popcount: without -mpopcnt that is a
+// libgcc call, and every bus model takes a parity every clock (the same
+// bit: the parity of the sum of two counts is the parity of the XOR).
 inline bool parity(uint32_t ad, uint8_t cbe) {
-  return ((std::popcount(ad) + std::popcount(unsigned(cbe & 0xFu))) & 1) != 0;
+  uint32_t x = ad ^ (cbe & 0xFu);
+  x ^= x >> 16;
+  x ^= x >> 8;
+  x ^= x >> 4;
+  x ^= x >> 2;
+  x ^= x >> 1;
+  return (x & 1u) != 0;
 }
 
 // The type-0 configuration address of `reg_word` (dword register number) on

@@ -13,6 +13,13 @@
 #include "Vrbcvr_top.h"
 #include "Vrbcvr_top1.h"
 #include "Vrbcvr_top_hum.h"
+// The models' roots: VerilatedHarness primes their clock edge detector, one
+// eval a clock (verilated_harness.hpp).
+#include "Vrbcvr_board1___024root.h"
+#include "Vrbcvr_board___024root.h"
+#include "Vrbcvr_top1___024root.h"
+#include "Vrbcvr_top___024root.h"
+#include "Vrbcvr_top_hum___024root.h"
 #include "sim/rtl/prom_image.hpp"
 #include "host_sw/common/error.hpp"
 #include "sim/clock_loop.hpp"
@@ -80,10 +87,15 @@ struct CardOut {
 class Card {
  public:
   virtual ~Card() = default;
-  virtual CardOut out() const = 0;
+  // The outputs after the last clock (read from the model once per clock:
+  // the host's loops look at them more than once a clock).
+  const CardOut& out() const { return out_; }
   virtual void tick(const CardIn& in) = 0;
   // RST# asserted across kResetEdges edges with the bus idle, then released.
   virtual void reset() = 0;
+
+ protected:
+  CardOut out_;
 };
 
 // The board's bench carries its PROM chips (loaded from the generator's
@@ -94,14 +106,35 @@ concept HasPromPorts = requires(V& t) { t.prom0_addr_o; };
 
 template <class V>
 class VerilatedCard final : public Card {
+  // Every card here has only rising-clk_i and falling-rst_ni logic, which
+  // the one-eval clock needs. Should a Verilator release rename its trigger
+  // state, update VerilatedHarness::clock() (or drop this: the two-eval
+  // clock is as right, only slower).
+  static_assert(VerilatedHarness<V>::kOneEvalClock, "the harness cannot prime this model's clock edge");
+
  public:
-  VerilatedCard(uint32_t seed, const std::string& trace) : h_("rbcvr_top", seed, trace, kHalfPeriod) {
+  VerilatedCard(uint32_t seed, const std::string& trace, bool one_eval) : h_("rbcvr_top", seed, trace, kHalfPeriod) {
+    h_.one_eval(one_eval);
     if constexpr (!HasPromPorts<V>) h_.plusargs({"+rbcvr_prom_image=" + prom_image_path()});
     apply(CardIn{});
     h_.settle();
+    out_ = read_out();
   }
 
-  CardOut out() const override {
+  void tick(const CardIn& in) override {
+    apply(in);
+    h_.clock();
+    out_ = read_out();
+  }
+
+  void reset() override {
+    apply(CardIn{});
+    h_.reset(kResetEdges);
+    out_ = read_out();
+  }
+
+ private:
+  CardOut read_out() const {
     const V& t = h_.top();
     CardOut o;
     o.bus = pci_outputs(t);
@@ -123,17 +156,6 @@ class VerilatedCard final : public Card {
     return o;
   }
 
-  void tick(const CardIn& in) override {
-    apply(in);
-    h_.clock();
-  }
-
-  void reset() override {
-    apply(CardIn{});
-    h_.reset(kResetEdges);
-  }
-
- private:
   void apply(const CardIn& in) {
     V& t = h_.top();
     drive_pci_inputs(t, in.bus);
@@ -205,7 +227,7 @@ struct RtlSystem::Impl {
   size_t violations_seen = 0;
   Prom prom[kMaxUnits];
   // Per-clock vectors, kept to avoid allocating every clock.
-  std::vector<pci::Drive> drives = std::vector<pci::Drive>(3);
+  pci::Drive drives[3];
   std::vector<bool> gnt = std::vector<bool>(3, true), req = std::vector<bool>(2, true);
   // Accounting.
   BusCycles bus;
@@ -227,14 +249,14 @@ struct RtlSystem::Impl {
     if (opt.card == RtlCard::kBoard) {
       if (opt.hit_under_miss && opt.vus == 2)
         throw Error("rtl system: hit-under-miss exists only on the k1 card (the board has the paper's controller)");
-      if (opt.vus == 1) card = std::make_unique<VerilatedCard<Vrbcvr_board1>>(opt.seed, opt.trace_path);
-      else card = std::make_unique<VerilatedCard<Vrbcvr_board>>(opt.seed, opt.trace_path);
+      if (opt.vus == 1) card = std::make_unique<VerilatedCard<Vrbcvr_board1>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
+      else card = std::make_unique<VerilatedCard<Vrbcvr_board>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
     } else if (opt.vus == 1) {
-      card = std::make_unique<VerilatedCard<Vrbcvr_top1>>(opt.seed, opt.trace_path);
+      card = std::make_unique<VerilatedCard<Vrbcvr_top1>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
     } else if (opt.hit_under_miss) {
-      card = std::make_unique<VerilatedCard<Vrbcvr_top_hum>>(opt.seed, opt.trace_path);
+      card = std::make_unique<VerilatedCard<Vrbcvr_top_hum>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
     } else {
-      card = std::make_unique<VerilatedCard<Vrbcvr_top>>(opt.seed, opt.trace_path);
+      card = std::make_unique<VerilatedCard<Vrbcvr_top>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
     }
     if (opt.seed) {
       // The cache SRAM powers up random: no hit may ever read a word no fill wrote.
@@ -287,11 +309,11 @@ struct RtlSystem::Impl {
   // ---- One PCI clock ----------------------------------------------------------
   void step() {
     Bench& x = *b;
-    const CardOut co = card->out();
+    const CardOut co = card->out();  // a copy: used after the card ticks
     drives[0] = x.cpu.out();
     drives[1] = x.mem.out();
     drives[2] = co.bus;
-    const pci::Signals s = x.bus.resolve(drives);
+    const pci::Signals s = x.bus.resolve(drives, 3);
     const bool gnt_cpu = x.arb.gnt_n(0), gnt_card = x.arb.gnt_n(1);
     gnt[0] = gnt_cpu;
     gnt[2] = gnt_card;

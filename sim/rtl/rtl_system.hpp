@@ -124,6 +124,11 @@ struct RtlSystemOptions {
   // read: 8 makes a line fill the paper's 450 ns (15 clocks).
   int memory_first_trdy = 8;
   bool record_lookups = false;
+  // true: every clock evaluates the card's falling edge too, as with a
+  // trace. The default skips that eval (it only settles the input logic
+  // again, verilated_harness.hpp); tests/rtl/test_rtl_system.cpp shows both
+  // give the same frames clock for clock.
+  bool two_eval_clock = false;
   // Host memory answers reads of image bytes [abort_begin, abort_end) with
   // a target abort (to see that a failed line fill cannot hang the card).
   uint32_t abort_begin = 0, abort_end = 0;

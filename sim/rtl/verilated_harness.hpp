@@ -17,10 +17,19 @@
 
 namespace rbcvr::sim {
 
+// A model whose edge detector can be primed: Verilator 5's scheduler keeps
+// the last sampled clk_i in its root (the caller includes the model's
+// V..___024root.h for this to hold; else the harness keeps two evals a clock).
+template <class V>
+concept PrimableClock = requires(V& t) { t.rootp->__Vtrigrprev__TOP__clk_i = 0; };
+
 // V is a verilated model with clk_i and rst_ni.
 template <class V>
 class VerilatedHarness {
  public:
+  // True when clock() can take a period in one eval (see clock()).
+  static constexpr bool kOneEvalClock = PrimableClock<V>;
+
   // half_period: trace time units per clock phase.
   VerilatedHarness(const char* name, uint32_t seed, const std::string& trace_path, uint64_t half_period)
       : ctx_(std::make_unique<VerilatedContext>()), half_period_(half_period) {
@@ -69,7 +78,24 @@ class VerilatedHarness {
   }
 
   // One clock period: the falling then the rising edge, each dumped.
+  // Without a trace, with RST# held high and a model that has only rising
+  // clk_i and falling rst_ni triggers (every model RtlSystem runs; the caller
+  // enables it with one_eval), the falling edge's eval only settles the
+  // input logic, which the rising edge's eval settles again from the same
+  // inputs: it is skipped, and the rising edge is had by priming the edge
+  // detector with clk_i low. Same state and outputs after every clock
+  // (tests/rtl/test_rtl_system.cpp runs frames both ways); the trace time
+  // advances the same.
   void clock() {
+    if constexpr (kOneEvalClock) {
+      if (one_eval_ && !fst_ && top_->rst_ni) {
+        top_->rootp->__Vtrigrprev__TOP__clk_i = 0;
+        top_->clk_i = 1;
+        top_->eval();
+        ctx_->timeInc(2 * half_period_);
+        return;
+      }
+    }
     top_->clk_i = 0;
     top_->eval();
     if (fst_) fst_->dump(ctx_->time());
@@ -88,7 +114,11 @@ class VerilatedHarness {
     top_->eval();
   }
 
+  // Lets clock() take one eval a period where it can (kOneEvalClock).
+  void one_eval(bool on) { one_eval_ = on; }
+
  private:
+  bool one_eval_ = false;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<V> top_;
   std::unique_ptr<VerilatedFstC> fst_;

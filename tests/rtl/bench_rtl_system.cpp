@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -98,13 +99,15 @@ void BM_RtlSystem(benchmark::State& state) {
                  (vus == 2 && opt.hit_under_miss ? " hit-under-miss" : "") +
                  (opt.interrupts ? "" : " polling"));
   sim::RtlSystemStats st;
-  double wall = 0;
+  double wall = 0, cpu = 0;
   for (auto _ : state) {
     sim::RtlSystem sys(opt);
     sys.load_volume(f->img);
     std::vector<RayResult> out;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     st = sys.run_frame(weight_table().data(), f->frame, f->rays, out);
+    cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   const sim::BusCycles& b = st.bus;
@@ -126,6 +129,10 @@ void BM_RtlSystem(benchmark::State& state) {
   state.counters["vu1_idle_ms"] = ms(st.vu_idle_clocks[1]);
   state.counters["wall_s"] = wall;
   state.counters["clocks/s"] = wall > 0 ? double(st.clocks) / wall : 0;
+  // The frame's CPU seconds (the process's: the co-simulation is one
+  // thread), the figure to compare on a shared machine.
+  state.counters["cpu_s"] = cpu;
+  state.counters["clocks/cpu_s"] = cpu > 0 ? double(st.clocks) / cpu : 0;
   state.counters["rays/s"] = wall > 0 ? double(f->rays.size()) / wall : 0;
 }
 

@@ -6,6 +6,7 @@
 // (and not to, one clock short of the limit).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <functional>
 
 #include "tests/rtl/test_rtl_pci_harness.hpp"
@@ -340,6 +341,19 @@ TEST(RtlPciMonitor, BusRecordsContention) {
   EXPECT_TRUE(idle.frame_n && idle.irdy_n && idle.trdy_n && idle.devsel_n && idle.stop_n && idle.perr_n)
       << "pull-ups on the control lines";
   EXPECT_EQ(idle.driver[kAd], kNobody);
+}
+
+// PAR folds by XOR (pci_signals.hpp): the parity of the 36 lines' ones,
+// as counting them says.
+TEST(RtlPciMonitor, ParityIsTheCountOfOnes) {
+  uint32_t x = 1;
+  for (int i = 0; i < 100000; ++i) {
+    x = x * 1664525u + 1013904223u;
+    const uint32_t ad = i < 64 ? (i < 32 ? 1u << i : ~(1u << (i - 32))) : x;
+    const uint8_t cbe = uint8_t(x >> 7);  // the upper four bits are no lines
+    const bool want = ((std::popcount(ad) + std::popcount(unsigned(cbe & 0xFu))) & 1) != 0;
+    ASSERT_EQ(parity(ad, cbe), want) << std::hex << ad << " " << unsigned(cbe);
+  }
 }
 
 }  // namespace

@@ -92,6 +92,74 @@ INSTANTIATE_TEST_SUITE_P(Frames, RtlSystemVectors,
                                   (std::get<2>(info.param) ? "_noskip" : "_skips");
                          });
 
+// The one-eval clock (the default: the card's falling-edge eval skipped,
+// sim/rtl/verilated_harness.hpp) against the two evals a clock a trace
+// takes: every card configuration, from a random power-up, with the bus
+// models' random faults, a frame stopped in the middle, a reset and a whole
+// frame: the same results, the same clock counts and bus cycles, the same
+// cache lookups at the same clocks.
+TEST(RtlSystem, OneEvalClockIsTheTwoEvalClock) {
+  const Frame f = load_frame("mixed", false);
+  for (const int config : test::kCardConfigs) {
+    struct Run {
+      std::vector<RayResult> results;
+      std::vector<sim::RtlSystemStats> stats;
+      std::vector<sim::CacheLookup> lookups;
+      uint64_t clock = 0;
+    } run[2];
+    for (int two = 0; two < 2; ++two) {
+      sim::RtlSystemOptions opt = test::card_options(config);
+      opt.seed = 23 + uint32_t(config);
+      opt.faults = true;
+      opt.record_lookups = true;
+      opt.two_eval_clock = two == 1;
+      sim::RtlSystem sys(opt);
+      sys.load_volume(f.img);
+      std::vector<RayResult> part;
+      run[two].stats.push_back(sys.run_frame(weight_table().data(), f.tv.frame, f.tv.rays, part, 1500));
+      sys.reset();
+      run[two].stats.push_back(sys.run_frame(weight_table().data(), f.tv.frame, f.tv.rays, run[two].results));
+      run[two].lookups = sys.lookups();
+      run[two].clock = sys.clock();
+    }
+    const std::string name = test::card_config_name(config);
+    EXPECT_EQ(pack_results(run[0].results), f.results_bin) << name;
+    EXPECT_EQ(pack_results(run[1].results), f.results_bin) << name;
+    EXPECT_EQ(run[0].clock, run[1].clock) << name;
+    ASSERT_EQ(run[0].stats.size(), run[1].stats.size());
+    for (size_t i = 0; i < run[0].stats.size(); ++i) {
+      const sim::RtlSystemStats &a = run[0].stats[i], &b = run[1].stats[i];
+      EXPECT_EQ(a.finished, b.finished) << name << " frame " << i;
+      EXPECT_EQ(a.clocks, b.clocks) << name << " frame " << i;
+      EXPECT_EQ(a.rays, b.rays) << name << " frame " << i;
+      EXPECT_EQ(a.raypoints, b.raypoints) << name << " frame " << i;
+      EXPECT_EQ(a.fetches, b.fetches) << name << " frame " << i;
+      EXPECT_EQ(a.hits, b.hits) << name << " frame " << i;
+      EXPECT_EQ(a.bus.fills, b.bus.fills) << name << " frame " << i;
+      EXPECT_EQ(a.bus.ray_writes, b.bus.ray_writes) << name << " frame " << i;
+      EXPECT_EQ(a.bus.result_reads, b.bus.result_reads) << name << " frame " << i;
+      EXPECT_EQ(a.bus.polls, b.bus.polls) << name << " frame " << i;
+      EXPECT_EQ(a.bus.other, b.bus.other) << name << " frame " << i;
+      EXPECT_EQ(a.bus.idle, b.bus.idle) << name << " frame " << i;
+      EXPECT_EQ(a.host_transactions, b.host_transactions) << name << " frame " << i;
+      EXPECT_EQ(a.host_retries, b.host_retries) << name << " frame " << i;
+      EXPECT_EQ(a.memory_wait_states, b.memory_wait_states) << name << " frame " << i;
+      EXPECT_EQ(a.fill_wait_clocks, b.fill_wait_clocks) << name << " frame " << i;
+      EXPECT_EQ(a.vu_idle_clocks[0], b.vu_idle_clocks[0]) << name << " frame " << i;
+      EXPECT_EQ(a.vu_idle_clocks[1], b.vu_idle_clocks[1]) << name << " frame " << i;
+    }
+    EXPECT_FALSE(run[0].stats[0].finished) << name << ": the first frame stops in the middle";
+    ASSERT_EQ(run[0].lookups.size(), run[1].lookups.size()) << name;
+    EXPECT_GT(run[0].lookups.size(), 0u) << name;
+    for (size_t i = 0; i < run[0].lookups.size(); ++i) {
+      const sim::CacheLookup &a = run[0].lookups[i], &b = run[1].lookups[i];
+      ASSERT_TRUE(a.clock == b.clock && a.hit == b.hit && a.block.x == b.block.x && a.block.y == b.block.y &&
+                  a.block.z == b.block.z)
+          << name << ": lookup " << i << " at clock " << a.clock << " / " << b.clock;
+    }
+  }
+}
+
 TEST(RtlSystem, FramesInARowKeepTheCacheAndGiveTheSameResults) {
   const Frame f = load_frame("surface", false);
   sim::RtlSystem sys;
