@@ -40,10 +40,13 @@ def best_xc4000(carry, nocarry):
     return {**nocarry, "mapping": "LUTs only (-nocarry)"}
 
 
-def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None):
+def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None, xc3000_res=None):
     """Every number of one design from its generic and xcv flat runs (and the
-    -nocarry run when there is one)."""
+    -nocarry run when there is one). With an xc3000 run (a unit on an XC3000
+    part: four- and five-input LUTs) the XC3000 estimate, clock and LUT
+    levels come from it; else from the generic LUT4 netlist."""
     gen = _top(gen_res.path("netlist.json"))
+    x3k = _top(xc3000_res.path("netlist.json")) if xc3000_res is not None and xc3000_res.ok else gen
     coarse = _top(gen_res.path("coarse.json"))
     xcv = _top(xcv_res.path("netlist.json"))
     mems = estimate.memories(coarse)
@@ -55,7 +58,7 @@ def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None):
         rules = delays[fam].get("_iob")
         return estimate.iob_flipflops(nl, rules) if device and rules else {}
 
-    i4, i3 = iob(xcv, "xc4000"), iob(gen, "xc3000")
+    i4, i3 = iob(xcv, "xc4000"), iob(x3k, "xc3000")
     e4 = estimate.xc4000(xcv, i4)
     e4n, t4n = None, None
     if nocarry_res is not None and nocarry_res.ok:
@@ -64,15 +67,15 @@ def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None):
         e4n = estimate.xc4000(xn, i4n)
         t4n = timing.analyse(xn, delays["xc4000"], in_arrival, iob=i4n)
     t4 = timing.analyse(xcv, delays["xc4000"], in_arrival, iob=i4)
-    t3 = timing.analyse(gen, delays["xc3000"], in_arrival, iob=i3)
-    lv = timing.analyse(gen, delays["xc3000"], levels=True)
+    t3 = timing.analyse(x3k, delays["xc3000"], in_arrival, iob=i3)
+    lv = timing.analyse(x3k, delays["xc3000"], levels=True)
     # Every path between flip-flops and ports, as `ltp -noff` counts them.
     levels = max([v["levels"] for v in lv.values() if isinstance(v, dict)] or [0])
     return {
         "mux_bits": estimate.mux_bits(coarse),
         "lut4": len(estimate.generic_luts(gen)),
         "generic_ffs": sum(1 for c in gen.cells.values() if estimate.is_generic_ff(c.type)),
-        "ltp_levels": flow.ltp_length(gen_res.log()),
+        "ltp_levels": flow.ltp_length((xc3000_res if x3k is not gen else gen_res).log()),
         "lut_levels": int(levels),
         "lut_levels_detail": {k: v["levels"] for k, v in lv.items() if isinstance(v, dict)},
         "memories": mems,
@@ -80,7 +83,7 @@ def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None):
         "xc4000_carry": e4,
         "xc4000_nocarry": e4n,
         "xc4000": best_xc4000(e4, e4n),
-        "xc3000": estimate.xc3000(gen, i3),
+        "xc3000": {**estimate.xc3000(x3k, i3), "mapping": "LUT4 pairs, LUT5 alone" if x3k is not gen else "LUT4 pairs"},
         "timing": {"xc4000": t4, "xc3000": t3},
         "clock_ns": {"xc4000": clock(t4), "xc3000": clock(t3),
                      "xc4000_nocarry": clock(t4n) if t4n else None},

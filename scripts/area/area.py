@@ -81,13 +81,16 @@ def device_design(root, dev, udesign):
 
 
 def unit_flows(spec, family):
-    """Flat flows for the numbers, hierarchical ones for the breakdown (the
-    generic one only where the unit sits on the XC3000, whose estimate uses it)."""
+    """Flat flows for the numbers, hierarchical ones for the breakdown. A unit
+    on an XC3000 part also gets the xc3000 mapping (four- and five-input
+    LUTs), which its CLB estimate and clock use, and its breakdown's."""
     flows = ["generic", "xcv"]
+    if family == "xc3000":
+        flows.append("xc3000")
     if spec.get("breakdown"):
         flows.append("xcv_hier")
         if family == "xc3000":
-            flows.append("generic_hier")
+            flows.append("xc3000_hier")
     return flows
 
 
@@ -158,10 +161,15 @@ def run(args):
             u["error"] = g.error or x.error
             continue
         nc = res.get((d.name, "xcv_nocarry"))
-        u.update(analyse.flat_metrics(g, x, delays, "onchip", nc))
-        metrics[name] = analyse.flat_metrics(g, x, delays, "offchip", nc)
+        x3 = res.get((d.name, "xc3000"))
+        if x3 is not None and not x3.ok:
+            u["status"] = "error"
+            u["error"] = x3.error
+            continue
+        u.update(analyse.flat_metrics(g, x, delays, "onchip", nc, x3))
+        metrics[name] = analyse.flat_metrics(g, x, delays, "offchip", nc, x3)
         if (d.name, "xcv_hier") in res:
-            u["breakdown"] = analyse.breakdown(res.get((d.name, "generic_hier")), res[(d.name, "xcv_hier")], delays)
+            u["breakdown"] = analyse.breakdown(res.get((d.name, "xc3000_hier")), res[(d.name, "xcv_hier")], delays)
 
     # Devices.
     devices = []

@@ -27,11 +27,14 @@ from an input pin, or whose Q drives output pins only, sits in that pin's IOB
 (iob_flipflops: the family's IOB rules are delays.json's _iob) and costs no
 CLB either.
 
-XC3000, from the generic LUT4 netlist (memories already mapped to flip-flops,
-the XC3000 has no RAM and no carry logic): a CLB has five logic inputs and
-either one function of five or two functions of four of them, and two
-flip-flops. Two LUT4s share a CLB when their inputs together number at most
-five (greedy pairing, sharing the most inputs first); flip-flops pair as above.
+XC3000, from the xc3000 netlist of four- and five-input LUTs (abc -lut 4:5;
+the generic LUT4 netlist for a unit not on an XC3000 part; memories already
+mapped to flip-flops, the XC3000 has no RAM and no carry logic): a CLB has
+five logic inputs and either one function of five (F mode) or two functions
+of four of them (FG mode), and two flip-flops. A five-input LUT takes a CLB
+of its own; two LUTs of at most four inputs share a CLB when their inputs
+together number at most five (greedy pairing, sharing the most inputs
+first); flip-flops pair as above.
 """
 from __future__ import annotations
 
@@ -413,7 +416,10 @@ def xc3000(nl, iob=None):
     absorbed = {c.name for c in luts if len(signal_inputs(c)) <= 1 and
                 _free_inverter(nl, c, lambda s: s.type == "$lut", set())}
     sets = [frozenset(signal_inputs(c)) for c in luts if c.name not in absorbed]
-    pairs, singles = pair_luts(sets)
+    # A function of five inputs is the whole CLB (F mode): it pairs with nothing.
+    wide = sum(1 for x in sets if len(x) > XC3000_INPUTS - 1)
+    pairs, singles = pair_luts([x for x in sets if len(x) <= XC3000_INPUTS - 1])
+    singles += wide
     all_ffs = [c for c in nl.cells.values() if is_generic_ff(c.type)]
     ffs = [c for c in all_ffs if c.name not in iob]
     clb_ff, nsets = ff_clbs(nl, ffs)
@@ -421,7 +427,7 @@ def xc3000(nl, iob=None):
     unknown = sorted({c.type for c in nl.cells.values()
                       if c.type not in ("$lut", TBUF_MUX) and not is_generic_ff(c.type)})
     return {
-        "luts": len(luts), "luts_absorbed": len(absorbed), "lut_pairs": pairs, "lut_singles": singles,
+        "luts": len(luts), "luts_absorbed": len(absorbed), "lut5": wide, "lut_pairs": pairs, "lut_singles": singles,
         "ffs": len(all_ffs), "latches": sum(1 for c in all_ffs if is_latch(c.type)),
         "iob_ffs": iob_summary(iob), "tbuf": tbuf_summary(nl),
         "control_sets": nsets, "clb_ff": clb_ff, "clb_fg": clb_fg,

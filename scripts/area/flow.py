@@ -5,11 +5,16 @@ Flows (the templates are the *.ys files beside this one):
   generic       synth -flatten; abc -lut 4; opt_clean; stat; ltp -noff
                 (also writes the coarse netlist, where memories are still
                 $mem_v2 cells, to count memory bits)
+  xc3000        the same with abc -lut 4:5: the XC3000 CLB is two functions
+                of four inputs or one of five, so the mapper may use a
+                five-input LUT, at twice the cost of a four-input one (it
+                takes the whole CLB); run for units on an XC3000 part only,
+                whose CLB estimate and clock come from it
   xcv           synth_xilinx -family xcv -nobram -nowidelut -flatten
   xcv_nocarry   the same with -nocarry: every adder in LUTs, the second
                 legal XC4000 mapping (docs/area.md says why both)
-  generic_hier  and xcv_hier: without -flatten, for the breakdown per
-                sub-module
+  generic_hier  and xcv_hier, xc3000_hier: without -flatten, for the
+                breakdown per sub-module
 """
 from __future__ import annotations
 
@@ -24,13 +29,15 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-# flow -> (template, flatten, extra synthesis options)
+# flow -> (template, flatten, extra synthesis options, LUT sizes for abc -lut)
 FLOWS = {
-    "generic": ("generic", True, ""),
-    "xcv": ("xcv", True, ""),
-    "xcv_nocarry": ("xcv", True, "-nocarry"),
-    "generic_hier": ("generic", False, ""),
-    "xcv_hier": ("xcv", False, ""),
+    "generic": ("generic", True, "", "4"),
+    "xcv": ("xcv", True, "", ""),
+    "xcv_nocarry": ("xcv", True, "-nocarry", ""),
+    "xc3000": ("generic", True, "", "4:5"),
+    "generic_hier": ("generic", False, "", "4"),
+    "xcv_hier": ("xcv", False, "", ""),
+    "xc3000_hier": ("generic", False, "", "4:5"),
 }
 TIMEOUT_S = 900
 # Every source is read with RBCVR_AREA defined: modules that stand for a
@@ -77,17 +84,17 @@ def yosys_version(yosys):
 
 
 def _template(flow):
-    base, flatten, extra = FLOWS[flow]
+    base, flatten, extra, lut = FLOWS[flow]
     with open(os.path.join(HERE, f"{base}.ys"), encoding="utf-8") as f:
         text = f.read()
-    return text, flatten, extra
+    return text, flatten, extra, lut
 
 
 def _script(design, flow, outdir):
-    text, flatten, extra = _template(flow)
+    text, flatten, extra, lut = _template(flow)
     reads = f"read_verilog {READ_DEFINES} " + " ".join(f"-I{d}" for d in design.include_dirs) + " " + \
         " ".join(design.files)
-    return text.format(reads=reads, top=design.top, flatten="-flatten" if flatten else "", extra=extra,
+    return text.format(reads=reads, top=design.top, flatten="-flatten" if flatten else "", extra=extra, lut=lut,
                        json=os.path.join(outdir, "netlist.json"),
                        coarse=os.path.join(outdir, "coarse.json"),
                        stat=os.path.join(outdir, "stat.json"))

@@ -24,7 +24,9 @@ import estimate  # noqa: E402
 import flow  # noqa: E402
 
 WORK = os.path.join("/tmp", f"rbcvr-area-hand-{os.getuid()}")
-FLOWS = ("generic", "xcv")
+# xc3000: the XC3000 mapping (four- and five-input LUTs) that the flow uses
+# for a unit on an XC3000 part; the hand counts' xc3000_clb hold for it.
+FLOWS = ("generic", "xcv", "xc3000")
 
 
 def hand_designs():
@@ -41,7 +43,8 @@ def measure(work, delays):
     bad = [f"{k}: {r.error}" for k, r in res.items() if not r.ok]
     if bad:
         raise RuntimeError("yosys failed: " + "; ".join(bad))
-    return {d.name: analyse.flat_metrics(res[(d.name, "generic")], res[(d.name, "xcv")], delays, "onchip")
+    return {d.name: analyse.flat_metrics(res[(d.name, "generic")], res[(d.name, "xcv")], delays, "onchip",
+                                         xc3000_res=res[(d.name, "xc3000")])
             for d in designs}, res
 
 
