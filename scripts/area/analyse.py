@@ -40,13 +40,33 @@ def best_xc4000(carry, nocarry):
     return {**nocarry, "mapping": "LUTs only (-nocarry)"}
 
 
+def _xc3000_mapping(nl, res, delays, in_arrival, iob_of, name):
+    """The XC3000 estimate, timing and LUT levels of one mapped netlist."""
+    i3 = iob_of(nl)
+    t3 = timing.analyse(nl, delays["xc3000"], in_arrival, iob=i3)
+    lv = timing.analyse(nl, delays["xc3000"], levels=True)
+    return {"estimate": {**estimate.xc3000(nl, i3), "mapping": name}, "timing": t3, "levels": lv,
+            "clock": clock(t3), "res": res}
+
+
+def best_xc3000(lut4, lut45):
+    """The better of the two legal XC3000 mappings (LUT4 only / four- and
+    five-input LUTs): the shorter clock, then the fewer CLBs. ABC's result
+    for either depends on the netlist's order as much as on its logic, and
+    neither is better every time."""
+    if lut45 is None:
+        return lut4
+    key = lambda m: (m["clock"] if m["clock"] is not None else 0.0, m["estimate"]["clb"])  # noqa: E731
+    return lut45 if key(lut45) < key(lut4) else lut4
+
+
 def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None, xc3000_res=None):
     """Every number of one design from its generic and xcv flat runs (and the
     -nocarry run when there is one). With an xc3000 run (a unit on an XC3000
     part: four- and five-input LUTs) the XC3000 estimate, clock and LUT
-    levels come from it; else from the generic LUT4 netlist."""
+    levels are those of the better of it and the generic LUT4 netlist
+    (best_xc3000); else of the generic netlist."""
     gen = _top(gen_res.path("netlist.json"))
-    x3k = _top(xc3000_res.path("netlist.json")) if xc3000_res is not None and xc3000_res.ok else gen
     coarse = _top(gen_res.path("coarse.json"))
     xcv = _top(xcv_res.path("netlist.json"))
     mems = estimate.memories(coarse)
@@ -58,7 +78,7 @@ def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None, xc3000_
         rules = delays[fam].get("_iob")
         return estimate.iob_flipflops(nl, rules) if device and rules else {}
 
-    i4, i3 = iob(xcv, "xc4000"), iob(x3k, "xc3000")
+    i4 = iob(xcv, "xc4000")
     e4 = estimate.xc4000(xcv, i4)
     e4n, t4n = None, None
     if nocarry_res is not None and nocarry_res.ok:
@@ -67,15 +87,20 @@ def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None, xc3000_
         e4n = estimate.xc4000(xn, i4n)
         t4n = timing.analyse(xn, delays["xc4000"], in_arrival, iob=i4n)
     t4 = timing.analyse(xcv, delays["xc4000"], in_arrival, iob=i4)
-    t3 = timing.analyse(x3k, delays["xc3000"], in_arrival, iob=i3)
-    lv = timing.analyse(x3k, delays["xc3000"], levels=True)
+    m4 = _xc3000_mapping(gen, gen_res, delays, in_arrival, lambda nl: iob(nl, "xc3000"), "LUT4 pairs")
+    m45 = None
+    if xc3000_res is not None and xc3000_res.ok:
+        m45 = _xc3000_mapping(_top(xc3000_res.path("netlist.json")), xc3000_res, delays, in_arrival,
+                              lambda nl: iob(nl, "xc3000"), "LUT4 pairs and LUT5s (abc -lut 4:5)")
+    m3 = best_xc3000(m4, m45)
+    lv = m3["levels"]
     # Every path between flip-flops and ports, as `ltp -noff` counts them.
     levels = max([v["levels"] for v in lv.values() if isinstance(v, dict)] or [0])
     return {
         "mux_bits": estimate.mux_bits(coarse),
         "lut4": len(estimate.generic_luts(gen)),
         "generic_ffs": sum(1 for c in gen.cells.values() if estimate.is_generic_ff(c.type)),
-        "ltp_levels": flow.ltp_length((xc3000_res if x3k is not gen else gen_res).log()),
+        "ltp_levels": flow.ltp_length(m3["res"].log()),
         "lut_levels": int(levels),
         "lut_levels_detail": {k: v["levels"] for k, v in lv.items() if isinstance(v, dict)},
         "memories": mems,
@@ -83,10 +108,14 @@ def flat_metrics(gen_res, xcv_res, delays, in_arrival, nocarry_res=None, xc3000_
         "xc4000_carry": e4,
         "xc4000_nocarry": e4n,
         "xc4000": best_xc4000(e4, e4n),
-        "xc3000": {**estimate.xc3000(x3k, i3), "mapping": "LUT4 pairs, LUT5 alone" if x3k is not gen else "LUT4 pairs"},
-        "timing": {"xc4000": t4, "xc3000": t3},
-        "clock_ns": {"xc4000": clock(t4), "xc3000": clock(t3),
-                     "xc4000_nocarry": clock(t4n) if t4n else None},
+        "xc3000": m3["estimate"],
+        "xc3000_lut4": m4["estimate"] if m45 is not None else None,
+        "xc3000_lut45": m45["estimate"] if m45 is not None else None,
+        "clock_ns": {"xc4000": clock(t4), "xc3000": m3["clock"],
+                     "xc4000_nocarry": clock(t4n) if t4n else None,
+                     "xc3000_lut4": m4["clock"] if m45 is not None else None,
+                     "xc3000_lut45": m45["clock"] if m45 is not None else None},
+        "timing": {"xc4000": t4, "xc3000": m3["timing"]},
         "io": pins.count(xcv),
         "in_arrival": in_arrival,
     }

@@ -209,6 +209,10 @@ def run(args):
                   "ram_bits": m["ram_bits"], "io": m["io"]["pins"], "io_detail": m["io"],
                   "lut_levels": m["lut_levels"], "ltp_levels": m["ltp_levels"],
                   "clock_ns": m["clock_ns"][fam], "timing": m["timing"][fam], "estimate": est})
+        if fam == "xc3000" and m.get("xc3000_lut45"):
+            # Both legal XC3000 mappings, for the report (the better one counts).
+            e["xc3000_mappings"] = [{"mapping": m[k]["mapping"], "clb": m[k]["clb"], "clock_ns": m["clock_ns"][k]}
+                                    for k in ("xc3000_lut4", "xc3000_lut45")]
         over = []
         if e["clb"] > part["target_fraction"] * p["clbs"]:
             over.append("CLBs")

@@ -56,7 +56,10 @@ def device_table(results, partition):
                          f"{_clock(b['clock_ns'])} | XC4000 estimate of the whole |")
         else:
             lines.append(f"| {b['unit']} | board (all devices) | | | | | | | | | | | | {b['status']} |")
-    return "\n".join(lines)
+    notes = [f"- {d['name']}: XC3000 mappings " + "; ".join(
+        f"{x['mapping']}: {x['clb']} CLBs, {_clock(x['clock_ns'])}" for x in d["xc3000_mappings"]) +
+        f" (counted: {d['mapping']})" for d in results["devices"] if d.get("xc3000_mappings")]
+    return "\n".join(lines + ([""] + notes if notes else []))
 
 
 def unit_table(results):

@@ -38,8 +38,8 @@ add_test(NAME area_growth
 # device built, within its part's CLBs, pins, RAM bits and TBUF longlines, at
 # most 80 % of its CLBs, within the 30 ns clock, and not grown over the
 # baseline. The board misses it today on one count only: the PCI device's
-# paths from a pin to a register are 34.8 ns (docs/area.md, "The board
-# partition"). This test passes only while the gate fails with exactly that
+# paths from IRDY#/FRAME# to three clock enables are 34.3 ns (docs/area.md,
+# "The board"). This test passes only while the gate fails with exactly that
 # one failure, so a second failure (a device over its CLBs, a longer register
 # path) fails it, and so does the fix: then it becomes the plain gate.
 add_test(NAME area_budget_known_over

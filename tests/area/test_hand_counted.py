@@ -107,6 +107,34 @@ class HandCounted(unittest.TestCase):
         got = compare(broken, self.expected)
         self.assertTrue(any(g.startswith("area_counter16: xc4000_clb is 16") for g in got), got)
 
+    def test_a_five_input_lut_takes_a_whole_xc3000_clb(self):
+        # One function of five inputs (the CLB's F mode) and one of two of the
+        # same inputs: together five inputs, but F mode leaves no second
+        # function generator, so two CLBs; two functions of four and two of
+        # the same five inputs share one (FG mode).
+        from netlist import Cell, Netlist
+
+        def lut(name, ins, out):
+            return Cell(name, "$lut", {}, {"A": ins, "Y": [out]}, {"A": "input", "Y": "output"})
+
+        def netlist_of(*cells):
+            nl = Netlist("t")
+            for c in cells:
+                nl.cells[c.name] = c
+                for _, i, b in c.outputs():
+                    nl.driver[b] = (c.name, "Y", i)
+                for pin, i, b in c.inputs():
+                    nl.sinks.setdefault(b, []).append((c.name, pin, i))
+            for b in (20, 21):
+                nl.sinks.setdefault(b, []).append((None, "y", 0))
+            return nl
+
+        wide = netlist_of(lut("f5", [1, 2, 3, 4, 5], 20), lut("f2", [1, 2], 21))
+        self.assertEqual(estimate.xc3000(wide)["clb"], 2)
+        self.assertEqual(estimate.xc3000(wide)["lut5"], 1)
+        narrow = netlist_of(lut("f4", [1, 2, 3, 4], 20), lut("g2", [1, 5], 21))
+        self.assertEqual(estimate.xc3000(narrow)["clb"], 1)
+
     def test_counter_clock_is_the_carry_chain_by_hand(self):
         # Q -> one net -> operand into the first CLB's carry -> 7 more CLBs of
         # carry -> sum of bit 15 -> its own CLB's flip-flop.
