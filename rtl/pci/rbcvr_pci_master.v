@@ -24,6 +24,7 @@
 // REG_INPUTS = 1 (the board device): the word is taken from the AD input
 // flip-flops (ad_r_i, last clock's AD) instead of the pins, so fill_data_o
 // follows fill_valid_o by a clock, as the board's CD bus wants it.
+(* keep_hierarchy *)
 module rbcvr_pci_master #(
   parameter [3:0] FILL_CMD = 4'b1110,  // Memory Read Line
   parameter integer REG_INPUTS = 0

@@ -21,6 +21,7 @@
 //   L     the final data phase (FRAME# deasserted, IRDY# and TRDY#/STOP#)
 //   L+1   DEVSEL#, TRDY#, STOP# driven high (sustained tri-state)
 //   L+2   released
+(* keep_hierarchy *)
 module rbcvr_pci_target #(
   parameter integer REG_INPUTS = 0
 ) (
@@ -114,7 +115,39 @@ module rbcvr_pci_target #(
   // The final data phase completed (or the master left without completing
   // it, which is not legal PCI): drive high for a clock, then release.
   wire to_turn = s_data_q && !first_q && frame_n_i && (irdy_n_i || trdy_q || stop_q);
-  wire ptr_mv = s_idle_q || present;
+  // ptr_mv = s_idle_q || present and rdv_q's next value, split at IRDY# and
+  // FRAME# (next_phase is trdy_q && !stop_q with both pins asserted), so that
+  // the pins meet few LUTs before the pointer's, last_q's and rdv_q's
+  // flip-flops (rbcvr_pci_target_early, rbcvr_pci_target_late).
+  // The data at ptr_o arrives a clock after ptr_o (and a result word only if
+  // res_rd asked for it).
+  wire rdv_keep = !res_i || cfg_q || res_rd_q != 2'b00;
+  wire cp_idle, pf_wait, pf_next, ptr_mv, rdv_d;
+  rbcvr_pci_target_early u_early (
+    .s_idle_i  (s_idle_q),
+    .s_dec_i   (s_dec_q),
+    .s_data_i  (s_data_q),
+    .retry_i   (retry),
+    .first_i   (first_q),
+    .write_i   (write_q),
+    .wait_i    (wait_i),
+    .rd_valid_i(rd_valid),
+    .trdy_i    (trdy_q),
+    .stop_i    (stop_q),
+    .cp_idle_o (cp_idle),
+    .pf_wait_o (pf_wait),
+    .pf_next_o (pf_next)
+  );
+  rbcvr_pci_target_late u_late (
+    .irdy_n_i  (irdy_n_i),
+    .frame_n_i (frame_n_i),
+    .cp_idle_i (cp_idle),
+    .pf_wait_i (pf_wait),
+    .pf_next_i (pf_next),
+    .rdv_keep_i(rdv_keep),
+    .ptr_mv_o  (ptr_mv),
+    .rdv_d_o   (rdv_d)
+  );
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -152,8 +185,8 @@ module rbcvr_pci_target #(
       end
       if (s_idle_q) addr_q <= dec_cfg_i ? {4'h0, dec_ad_i[7:2]} : dec_ad_i[11:2];
       else if (next_phase) addr_q <= addr_q + 10'd1;
-      if (s_idle_q) ptr_q <= dec_cfg_i ? {4'h0, dec_ad_i[7:2]} : dec_ad_i[11:2];
-      else if (present) ptr_q <= ptr_q + 10'd1;
+      // ptr_mv is s_idle_q || present: the enable comes from the late stage.
+      if (ptr_mv) ptr_q <= s_idle_q ? (dec_cfg_i ? {4'h0, dec_ad_i[7:2]} : dec_ad_i[11:2]) : ptr_q + 10'd1;
       if (present) ad_q <= rd_data_i;
       devsel_q <= s_dec_q || (devsel_q && !to_turn);
       drv_q <= s_dec_q || (drv_q && !s_turn_q);
@@ -165,11 +198,9 @@ module rbcvr_pci_target #(
       first_q <= !can_present && (pres_first || next_phase);
       // Held through the final phase; the VU may drive LD in the turnaround.
       res_rd_q <= ((claim ? res_claim : 2'b00) | ((s_dec_q || s_data_q) ? res_cont : 2'b00)) & {2{ld_ok}};
-      // The data at ptr_o arrives a clock after ptr_o (and a result word
-      // only if res_rd asked for it).
-      rdv_q <= !ptr_mv && (!res_i || cfg_q || res_rd_q != 2'b00);
+      rdv_q <= rdv_d;  // !ptr_mv && rdv_keep
       retry_q <= retry_i;
-      last_q <= s_idle_q ? chk_last_i : (present ? last_next_i : last_q);
+      if (ptr_mv) last_q <= s_idle_q ? chk_last_i : last_next_i;
     end
   end
 

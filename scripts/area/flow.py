@@ -94,7 +94,14 @@ def _script(design, flow, outdir):
     text, flatten, extra, lut = _template(flow)
     reads = f"read_verilog {READ_DEFINES} " + " ".join(f"-I{d}" for d in design.include_dirs) + " " + \
         " ".join(design.files)
+    # A flat flow maps modules marked keep_hierarchy on their own (a mapping
+    # boundary, as a floorplanned macro would be) and then flattens the mapped
+    # netlist, so that the counts and the timing see one netlist.
+    unkeep = "setattr -mod -unset keep_hierarchy\nflatten\n" if flatten else ""
     return text.format(reads=reads, top=design.top, flatten="-flatten" if flatten else "", extra=extra, lut=lut,
+                       coarse_pre="design -push-copy\n" + unkeep if flatten else "",
+                       coarse_post="design -pop\n" if flatten else "",
+                       post_abc=unkeep,
                        json=os.path.join(outdir, "netlist.json"),
                        coarse=os.path.join(outdir, "coarse.json"),
                        stat=os.path.join(outdir, "stat.json"))
