@@ -24,6 +24,9 @@
 // REG_INPUTS = 1 (the board device): the word is taken from the AD input
 // flip-flops (ad_r_i, last clock's AD) instead of the pins, so fill_data_o
 // follows fill_valid_o by a clock, as the board's CD bus wants it.
+// keep_hierarchy: the area flow maps this module as a netlist of its own, so
+// that GNT#, FRAME#, IRDY#, TRDY#, STOP#, DEVSEL# and fill_req meet only its
+// depth (three LUT levels) before its registers, however the rest of the device maps (docs/rtl_pci.md).
 (* keep_hierarchy *)
 module rbcvr_pci_master #(
   parameter [3:0] FILL_CMD = 4'b1110,  // Memory Read Line

@@ -21,6 +21,9 @@
 //   L     the final data phase (FRAME# deasserted, IRDY# and TRDY#/STOP#)
 //   L+1   DEVSEL#, TRDY#, STOP# driven high (sustained tri-state)
 //   L+2   released
+// keep_hierarchy: the area flow maps this module as a netlist of its own, so
+// that IRDY# and FRAME# meet only its depth (three LUT levels)
+// before its registers, however the rest of the device maps (docs/rtl_pci.md).
 (* keep_hierarchy *)
 module rbcvr_pci_target #(
   parameter integer REG_INPUTS = 0

@@ -8,7 +8,8 @@
 // _oe_o comes straight from a register. docs/rtl_pci.md has the port list,
 // the memory map and the bus cycles.
 //
-// Sub-modules: rbcvr_pci_target (target state machine), rbcvr_pci_config
+// Sub-modules: rbcvr_pci_target (target state machine, with its kept early and
+// late stages), rbcvr_pci_config
 // (configuration header), rbcvr_pci_regs (memory map, VU register port),
 // rbcvr_pci_ray_map (compact ray window), rbcvr_pci_master (line fills),
 // rbcvr_pci_parity (PAR, PERR#).

@@ -37,15 +37,10 @@ add_test(NAME area_growth
 # The gate: the board (scripts/area/partition.json, docs/board.md), every
 # device built, within its part's CLBs, pins, RAM bits and TBUF longlines, at
 # most 80 % of its CLBs, within the 30 ns clock, and not grown over the
-# baseline. The board misses it today on one count only: the PCI device's
-# paths from IRDY#/FRAME# to three clock enables are 34.3 ns (docs/area.md,
-# "The board"). This test passes only while the gate fails with exactly that
-# one failure, so a second failure (a device over its CLBs, a longer register
-# path) fails it, and so does the fix: then it becomes the plain gate.
-add_test(NAME area_budget_known_over
-  COMMAND sh -c "out=$(\"$0\" \"$1\" --check -o \"$2\" --no-breakdown --no-board --quiet --work \"$3\" --jobs 2 2>&1); s=$?; echo \"$out\"; echo status $s; test $s -eq 1 && test $(echo \"$out\" | grep -c '^area check FAILED') -eq 1 && echo \"$out\" | grep -q '^area check FAILED: pci (XC3195A): the pin-to-register path is [0-9.]* ns, over the 30.0 ns clock'"
-          ${RBCVR_AREA_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/area/area.py
-          ${CMAKE_CURRENT_BINARY_DIR}/board ${RBCVR_AREA_WORK})
+# baseline.
+add_test(NAME area_budget
+  COMMAND ${RBCVR_AREA_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/area/area.py --check
+          -o ${CMAKE_CURRENT_BINARY_DIR}/board ${RBCVR_AREA_GATE_ARGS})
 # The gate fails, naming the path, on a planted timing fault: the 64-bit copy
 # of the hand-counted counter, 32.7 ns by hand (tests/area/planted).
 add_test(NAME area_planted_timing
@@ -53,12 +48,12 @@ add_test(NAME area_planted_timing
           ${RBCVR_AREA_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/area/area.py
           ${CMAKE_CURRENT_SOURCE_DIR}/planted/partition_slow.json ${CMAKE_CURRENT_BINARY_DIR}/no_baseline.json
           ${RBCVR_AREA_WORK} ${CMAKE_CURRENT_BINARY_DIR}/planted_timing/area)
-set_tests_properties(area_hand_counted area_checks area_models area_growth area_budget_known_over area_planted_timing PROPERTIES
+set_tests_properties(area_hand_counted area_checks area_models area_growth area_budget area_planted_timing PROPERTIES
   LABELS area TIMEOUT 900)
 # The hand-counted and planted runs share one Yosys cache; do not race on it.
 set_tests_properties(area_checks PROPERTIES DEPENDS area_hand_counted)
-set_tests_properties(area_budget_known_over PROPERTIES DEPENDS area_growth)
-set_tests_properties(area_hand_counted area_checks area_models area_growth area_budget_known_over area_planted_timing PROPERTIES
+set_tests_properties(area_budget PROPERTIES DEPENDS area_growth)
+set_tests_properties(area_hand_counted area_checks area_models area_growth area_budget area_planted_timing PROPERTIES
   RESOURCE_LOCK rbcvr_area_yosys)
 
 # The 30 ns VU (rtl/vu_fit, scripts/area/variants): within one XC4013 and the
