@@ -81,13 +81,16 @@ def device_design(root, dev, udesign):
 
 
 def unit_flows(spec, family):
-    """Flat flows for the numbers, hierarchical ones for the breakdown (the
-    generic one only where the unit sits on the XC3000, whose estimate uses it)."""
+    """Flat flows for the numbers, hierarchical ones for the breakdown. A unit
+    on an XC3000 part also gets the xc3000 mapping (four- and five-input
+    LUTs), which its CLB estimate and clock use, and its breakdown's."""
     flows = ["generic", "xcv"]
+    if family == "xc3000":
+        flows.append("xc3000")
     if spec.get("breakdown"):
         flows.append("xcv_hier")
         if family == "xc3000":
-            flows.append("generic_hier")
+            flows.append("xc3000_hier")
     return flows
 
 
@@ -158,10 +161,15 @@ def run(args):
             u["error"] = g.error or x.error
             continue
         nc = res.get((d.name, "xcv_nocarry"))
-        u.update(analyse.flat_metrics(g, x, delays, "onchip", nc))
-        metrics[name] = analyse.flat_metrics(g, x, delays, "offchip", nc)
+        x3 = res.get((d.name, "xc3000"))
+        if x3 is not None and not x3.ok:
+            u["status"] = "error"
+            u["error"] = x3.error
+            continue
+        u.update(analyse.flat_metrics(g, x, delays, "onchip", nc, x3))
+        metrics[name] = analyse.flat_metrics(g, x, delays, "offchip", nc, x3)
         if (d.name, "xcv_hier") in res:
-            u["breakdown"] = analyse.breakdown(res.get((d.name, "generic_hier")), res[(d.name, "xcv_hier")], delays)
+            u["breakdown"] = analyse.breakdown(res.get((d.name, "xc3000_hier")), res[(d.name, "xcv_hier")], delays)
 
     # Devices.
     devices = []
@@ -201,6 +209,10 @@ def run(args):
                   "ram_bits": m["ram_bits"], "io": m["io"]["pins"], "io_detail": m["io"],
                   "lut_levels": m["lut_levels"], "ltp_levels": m["ltp_levels"],
                   "clock_ns": m["clock_ns"][fam], "timing": m["timing"][fam], "estimate": est})
+        if fam == "xc3000" and m.get("xc3000_lut45"):
+            # Both legal XC3000 mappings, for the report (the better one counts).
+            e["xc3000_mappings"] = [{"mapping": m[k]["mapping"], "clb": m[k]["clb"], "clock_ns": m["clock_ns"][k]}
+                                    for k in ("xc3000_lut4", "xc3000_lut45")]
         over = []
         if e["clb"] > part["target_fraction"] * p["clbs"]:
             over.append("CLBs")

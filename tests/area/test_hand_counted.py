@@ -24,7 +24,9 @@ import estimate  # noqa: E402
 import flow  # noqa: E402
 
 WORK = os.path.join("/tmp", f"rbcvr-area-hand-{os.getuid()}")
-FLOWS = ("generic", "xcv")
+# xc3000: the XC3000 mapping (four- and five-input LUTs) that the flow uses
+# for a unit on an XC3000 part; the hand counts' xc3000_clb hold for it.
+FLOWS = ("generic", "xcv", "xc3000")
 
 
 def hand_designs():
@@ -41,7 +43,8 @@ def measure(work, delays):
     bad = [f"{k}: {r.error}" for k, r in res.items() if not r.ok]
     if bad:
         raise RuntimeError("yosys failed: " + "; ".join(bad))
-    return {d.name: analyse.flat_metrics(res[(d.name, "generic")], res[(d.name, "xcv")], delays, "onchip")
+    return {d.name: analyse.flat_metrics(res[(d.name, "generic")], res[(d.name, "xcv")], delays, "onchip",
+                                         xc3000_res=res[(d.name, "xc3000")])
             for d in designs}, res
 
 
@@ -103,6 +106,34 @@ class HandCounted(unittest.TestCase):
             broken, _ = measure(WORK, self.delays)
         got = compare(broken, self.expected)
         self.assertTrue(any(g.startswith("area_counter16: xc4000_clb is 16") for g in got), got)
+
+    def test_a_five_input_lut_takes_a_whole_xc3000_clb(self):
+        # One function of five inputs (the CLB's F mode) and one of two of the
+        # same inputs: together five inputs, but F mode leaves no second
+        # function generator, so two CLBs; two functions of four and two of
+        # the same five inputs share one (FG mode).
+        from netlist import Cell, Netlist
+
+        def lut(name, ins, out):
+            return Cell(name, "$lut", {}, {"A": ins, "Y": [out]}, {"A": "input", "Y": "output"})
+
+        def netlist_of(*cells):
+            nl = Netlist("t")
+            for c in cells:
+                nl.cells[c.name] = c
+                for _, i, b in c.outputs():
+                    nl.driver[b] = (c.name, "Y", i)
+                for pin, i, b in c.inputs():
+                    nl.sinks.setdefault(b, []).append((c.name, pin, i))
+            for b in (20, 21):
+                nl.sinks.setdefault(b, []).append((None, "y", 0))
+            return nl
+
+        wide = netlist_of(lut("f5", [1, 2, 3, 4, 5], 20), lut("f2", [1, 2], 21))
+        self.assertEqual(estimate.xc3000(wide)["clb"], 2)
+        self.assertEqual(estimate.xc3000(wide)["lut5"], 1)
+        narrow = netlist_of(lut("f4", [1, 2, 3, 4], 20), lut("g2", [1, 5], 21))
+        self.assertEqual(estimate.xc3000(narrow)["clb"], 1)
 
     def test_counter_clock_is_the_carry_chain_by_hand(self):
         # Q -> one net -> operand into the first CLB's carry -> 7 more CLBs of
