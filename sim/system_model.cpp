@@ -16,7 +16,9 @@ namespace {
 // answered in clock t + hit_clocks on a hit, and t + fill_clocks on a miss
 // when the bus is free (later when a fill is still on the bus). The simple
 // controller accepts a request only when no other is pending; with
-// hit_under_miss it accepts one every clock.
+// hit_under_miss it accepts one every clock; with hit_under_miss and
+// host.hit_busy it is the board's controller: a lookup slot free hit_busy
+// after each take, and one fill slot (see HostBus).
 class CachedPciPorts {
  public:
   CachedPciPorts(const RbcImage& img, const FrameParams& frame, BlockCache& cache, const SystemConfig& cfg,
@@ -31,7 +33,7 @@ class CachedPciPorts {
       if (pend_[u].valid && !rsp_valid_[u] && !cfg_.hit_under_miss && cfg_.host.hit_busy == 0) can_accept = false;
     }
     // The board's controller is free again before its answer reaches the unit.
-    if (cfg_.host.hit_busy > 0 && !cfg_.hit_under_miss && now_ < ctrl_free_at_) can_accept = false;
+    if (cfg_.host.hit_busy > 0 && now_ < ctrl_free_at_) can_accept = false;
     grant_ = -1;
     if (can_accept) {
       for (int k = 0; k < n; ++k) {
@@ -70,6 +72,31 @@ class CachedPciPorts {
     bool fill = false;   // this request's answer is a line fill
   };
 
+  bool board_hum() const { return cfg_.hit_under_miss && cfg_.host.hit_busy > 0; }
+
+  // The board's hit-under-miss controller: the lookup is decided at
+  // now + decide_clocks; while the fill slot is busy then, a miss or a hit
+  // on the block being filled is taken again when it frees.
+  void accept_board(Pending& p, bool hit) {
+    uint64_t take = now_;
+    const uint64_t decide = now_ + uint64_t(cfg_.host.decide_clocks);
+    if (fill_busy_until_ >= decide && (!hit || p.block == fill_block_)) take = fill_busy_until_ + 1;
+    ctrl_free_at_ = take + uint64_t(cfg_.host.hit_busy);
+    if (hit) {
+      p.fill = false;
+      p.answer_at = take + uint64_t(cfg_.hit_clocks);
+      return;
+    }
+    p.fill = true;
+    const uint64_t start = bus_free_at_ > take ? bus_free_at_ : take;
+    const int hold = cfg_.host.fill_hold > 0 ? cfg_.host.fill_hold : cfg_.pci.fill_clocks();
+    p.answer_at = start + uint64_t(cfg_.pci.fill_clocks());
+    bus_free_at_ = start + uint64_t(hold);
+    st_.bus_clocks += uint64_t(hold);
+    fill_block_ = p.block;
+    fill_busy_until_ = p.answer_at - uint64_t(cfg_.host.fill_release) - 1;
+  }
+
   void accept(const hls::VuOut& o, int n) {
     const uint32_t index = (o.req_addr.to_uint() - frame_.base) >> 2;
     if (index >= img_.slots.size()) throw Error("system model: element address outside the image");
@@ -80,6 +107,12 @@ class CachedPciPorts {
     p.block = pack_block(b);
     ++st_.fetches;
     rr_grant_ = (grant_ + 1) % n;
+    if (board_hum()) {
+      const bool hit = cache_.access(b);
+      ++(hit ? st_.hits : st_.misses);
+      accept_board(p, hit);
+      return;
+    }
     if (cache_.access(b)) {
       ++st_.hits;
       p.fill = false;
@@ -118,6 +151,8 @@ class CachedPciPorts {
   int grant_ = -1, rr_grant_ = 0;
   int ray_words_;  // data words of a ray burst: the skip table's entries 0..rmax and the ray
   uint64_t now_ = 0, bus_free_at_ = 0, ctrl_free_at_ = 0;
+  uint64_t fill_busy_until_ = 0;  // the board's fill slot: the last clock it is busy
+  uint32_t fill_block_ = 0;       // ... the block it fills
 };
 
 
@@ -153,6 +188,9 @@ SystemConfig SystemConfig::board(int vus) {
   c.host.result_clocks = kBoardResultClocks;
   c.host.fill_hold = kBoardFillHold;
   c.host.hit_busy = kBoardHitBusy;
+  c.hit_under_miss = true;
+  c.host.decide_clocks = kBoardDecideClocks;
+  c.host.fill_release = kBoardFillRelease;
   return c;
 }
 

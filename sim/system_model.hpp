@@ -43,6 +43,15 @@ struct HostBus {
   // request; the unit sees the element hit_clocks after the take (the
   // board's pad registers add the difference). 0: hit_clocks.
   int hit_busy = 0;
+  // With hit_busy and hit_under_miss: the board's controller, which has one
+  // lookup slot and one fill slot. A lookup is decided decide_clocks after
+  // its take; a miss moves into the fill slot (the lookup slot takes the
+  // next request hit_busy after the take), and a lookup that misses, or hits
+  // the block being filled, while the fill slot is busy is taken again when
+  // the fill slot frees, fill_release clocks before the fill's answer
+  // reaches the unit.
+  int decide_clocks = 0;
+  int fill_release = 0;
 };
 
 // The board's clocks as its VUs see them (measured on the board's
@@ -56,6 +65,12 @@ inline constexpr int kBoardRayOverhead = 4;
 inline constexpr int kBoardResultClocks = 29;
 inline constexpr int kBoardFillHold = 13;
 inline constexpr int kBoardHitBusy = 4;
+// The board's hit-under-miss controller (rtl/cache/rbcvr_board_cache_ctrl.v,
+// HitUnderMiss = 1): the tag compare 3 clocks after the take; the fill slot
+// frees in the clock after the fill's answer is on the pins, which the unit
+// sees a clock later, so a deferred lookup is retaken a clock before that.
+inline constexpr int kBoardDecideClocks = 3;
+inline constexpr int kBoardFillRelease = 1;
 
 // Which unit the model clocks: the k+1 VU (hls::Vu, as rtl/vu) or the 30 ns
 // VU of the board (hls::VuFit<2>, as rtl/vu_fit).
@@ -66,7 +81,10 @@ struct SystemConfig {
   int vus = 2;                  // 1 or 2 Visualization Units
   int hit_clocks = 2;           // tag RAM lookup + cache RAM read: 60 ns, the paper's hit
   PciTiming pci;
-  bool hit_under_miss = false;  // let the other unit's hits through while a fill is on the bus
+  // Let the other unit's hits through while a fill is on the bus: with
+  // host.hit_busy (the board) as the board's controller does it (HostBus),
+  // else a controller that takes a request every clock.
+  bool hit_under_miss = false;
   HostBus host;
   // The board's timing (docs/board.md): its VU, its cache device's hit and
   // fill clocks as the VU sees them, the host's traffic on the bus.

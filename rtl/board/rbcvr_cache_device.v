@@ -21,7 +21,8 @@
 // - dbg_* exist only under RBCVR_OBSERVE (Verilator), so they are no pins:
 //   a lookup decided in the previous clock, whether it hit, and its block.
 module rbcvr_cache_device #(
-  parameter integer ShortTag = 0   // rbcvr_board_cache_ctrl's: 16-bit tags
+  parameter integer ShortTag     = 0,  // rbcvr_board_cache_ctrl's: 16-bit tags
+  parameter integer HitUnderMiss = 1   // ... its hits under a fill (0: one request at a time)
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -127,7 +128,8 @@ module rbcvr_cache_device #(
   wire [20:0] lookup_blk;
 
   rbcvr_board_cache_ctrl #(
-    .ShortTag(ShortTag)
+    .ShortTag    (ShortTag),
+    .HitUnderMiss(HitUnderMiss)
   ) u_ctrl (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),

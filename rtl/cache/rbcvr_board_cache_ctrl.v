@@ -1,6 +1,8 @@
 // The board's cache controller (docs/board.md, docs/rtl_cache.md): the
 // paper's Cache Controller (section 6.3, figure 13) as the cache device's
-// XC4013 holds it, one request in service at a time. The code elements never
+// XC4013 holds it. With HitUnderMiss (the default) it answers one VU's hits
+// while the other VU's fill is out; without it, one request is in service at
+// a time from its take to its answer. The code elements never
 // pass through it: a hit holds the element's SRAM address with the SRAM's
 // output enable, and the requesting VU takes the element off the SRAM data
 // bus CD in the clock its rsp_valid is high.
@@ -28,12 +30,33 @@
 // after the fill's end that is not such a word clock; sram_oe is never high
 // in a clock after fill_valid_i (the PCI device drives CD then).
 //
+// Hit-under-miss (HitUnderMiss = 1). A miss moves from the lookup slot (the
+// capture registers, D in the tag address register) into the fill slot (its
+// D, its word {Z0, Y0}, its VU), and the lookup slot takes the next request
+// as after a hit, so the other VU's lookups go on while the fill is out:
+//   - a hit is answered from the SRAM in the first clock c in which CD is
+//     free in c+1: no fill_valid_i in c (the PCI device drives CD in c+1)
+//     and no answer of the fill in c; it waits in the lookup slot until then;
+//   - a miss, or a lookup at the D being filled (its tag is already the new
+//     block's but not all its words are in, or the line may yet be cleared),
+//     is not decided: the lookup slot holds it and looks it up again (from
+//     t+1, the captured coordinates) when the fill slot is free, so lookups
+//     are decided, and tags written, in the order the requests were taken;
+//   - the fill slot is free from the second clock after the fill's answer
+//     (the parity-error window) once a failed line is cleared; the clear
+//     waits until the lookup slot does not hold the tag address (no lookup
+//     between take and compare, no hit waiting for CD), takes the address
+//     (fill slot's D) in one clock and writes in the next; no request is
+//     taken meanwhile.
+// A hit with no fill out takes the same 4 clocks either way.
+//
 // A fill that ends in fill_err_i answers the requester with sram_oe low:
 // nobody drives CD, which the board pulls to 0, an empty element with skip
 // code 0 (the k+1 card's rbcvr_cache_ctrl answers the same element 0), and
 // clears the line's valid flag. fill_perr_i (a parity error in a word of
 // the fill) clears the line too, in the clock after it, at the tag
-// address, which holds the filled line until two clocks after the answer.
+// address, which holds the filled line until two clocks after the answer
+// (with HitUnderMiss the fill slot's D, held as long).
 // Both set sticky bits; they clear on reset, on CONTROL bit 1 and when an
 // invalidate's sweep starts (a new volume).
 //
@@ -41,7 +64,7 @@
 // write, a failed line's clear and the valid sweep take it in turn. The
 // sweep clears the 384 lines one a clock after reset and on an invalidate
 // (and, with ShortTag, after every MDRP write), when no request is in
-// service; no request is taken while it runs or waits, nor in the clock
+// service and no fill is out; no request is taken while it runs or waits, nor in the clock
 // after a cache register write is on the pins (hold_i).
 //
 // Tags: {valid, Zb, Yb, Xb}, 22 bits (ShortTag = 0, the contract of
@@ -55,7 +78,8 @@
 // asked in the previous clock, the one with priority if both did (or none);
 // after a take the other VU has priority, so neither starves.
 module rbcvr_board_cache_ctrl #(
-  parameter integer ShortTag = 0   // 1: 16-bit tags, a sweep on every MDRP write
+  parameter integer ShortTag     = 0,  // 1: 16-bit tags, a sweep on every MDRP write
+  parameter integer HitUnderMiss = 1   // 1: the other VU's hits are answered while a fill is out
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -108,6 +132,7 @@ module rbcvr_board_cache_ctrl #(
   localparam integer Banks  = 12;         // 384 lines in RAM32X1S banks
   localparam [IdxW-1:0] LastLine = 9'd383;
   localparam integer SramPadW = SramAw - IdxW - SubW;
+  localparam         Hum = HitUnderMiss != 0;
 
   // ---- Arbitration and capture ---------------------------------------------
   reg  [1:0]        ready_q, ready_d;
@@ -224,11 +249,9 @@ module rbcvr_board_cache_ctrl #(
     if (!rst_ni) begin
       zy      <= {ZyW{1'b0}};
       omega_q <= {HiW{1'b0}};
-      line_q  <= {LineW{1'b0}};
     end else begin
       if (s1_q) zy <= zy_c;
       if (s2_q) omega_q <= omega_hi;
-      if (s3_q) line_q <= line_addr;
     end
   end
 
@@ -267,12 +290,26 @@ module rbcvr_board_cache_ctrl #(
   );
 
   // ---- Control ----------------------------------------------------------------
-  reg              svc_q, svc_d;       // a request is in service
+  // Two slots. The lookup slot holds the request taken last, from its take to
+  // its answer (a hit), to its miss (which moves it into the fill slot) or to
+  // its deferral (below). The fill slot holds the line being filled, its
+  // word {Z0, Y0} and its VU, from the miss to two clocks after its answer
+  // (the parity-error window) and until a failed line is cleared. Without
+  // HitUnderMiss the lookup slot keeps a miss until its answer, so nothing is
+  // taken while a fill is out, and the fill slot is the lookup slot.
+  reg              svc_q, svc_d;       // the lookup slot is in use
+  reg              hp_q, hp_d;         // its hit waits for CD (a fill word is on it)
+  reg              dq_q, dq_d;         // it is deferred: replayed when the fill slot frees
   reg              mwr_q, mwr_d;       // the miss's tag write, a clock after the lookup
   reg              f_q, f_d;           // the fill is out
   reg              ans_q, ans_d;       // the fill has ended: answer from the SRAM
   reg              aerr_q, aerr_d;     // ... with nothing on CD (the fill failed)
+  reg              tail_q, tail_d;     // the clock after the fill's answer (its last parity error)
   reg              kill_q, kill_d;     // clear the filled line's valid flag
+  reg              kw_q, kw_d;         // ... now: the tag address holds the filled line
+  reg  [IdxW-1:0]  fline_q, fline_d;   // the fill slot: the line's D
+  reg  [SubW-1:0]  fsub_q, fsub_d;     // ... the element's word in it
+  reg              fvu_q, fvu_d;       // ... the VU that waits for it
   reg              clear_q, clear_d;   // the valid sweep runs
   reg              pend_q, pend_d;     // a sweep waits for the request in service
   reg              vol_q, vol_d;       // the waiting sweep is a new volume's
@@ -288,21 +325,60 @@ module rbcvr_board_cache_ctrl #(
   reg  [TagW-1:0] tag_q;
   wire [TagW-1:0] tag_cmp = tag_q;
   always @(posedge clk_i) tag_q <= tag_rdata;  // data only: compared when lk says so
-  wire hit  = lk && tag_cmp == {1'b1, key};
-  wire miss = lk && !hit;
+  wire tag_hit = lk && tag_cmp == {1'b1, key};
+  // The fill slot is in use (HitUnderMiss only: otherwise the lookup slot
+  // covers it).
+  wire fbusy = Hum && (f_q || ans_q || tail_q || kill_q || kw_q);
+  // While it is, a lookup that misses (a second fill waits for the first) or
+  // that lands on the line being filled (its tag is already the new block's,
+  // its words are not all there yet, or it may still be cleared) is not
+  // decided: it is looked up again when the fill slot is free, so the
+  // lookups are decided in the order they were taken, as the model has them.
+  wire same_line = tag_addr_q == fline_q;
+  wire defer = fbusy && lk && (!tag_hit || same_line);
+  wire hit   = tag_hit && !defer;
+  wire miss  = lk && !tag_hit && !defer;
+  wire replay = dq_q && !fbusy;
   wire answer_fill = ans_q && !fill_valid_i;
+  // CD is free for a hit in the next clock unless the PCI device drives a
+  // fill word on it or the fill's own answer takes it (always, with no fill).
+  wire cd_free = !Hum || (!fill_valid_i && !ans_q);
+  wire hit_go = (hit || hp_q) && cd_free;
+  // The lookup slot does not hold the tag address: a failed line may be
+  // cleared at the fill slot's D.
+  wire port_free = !take && !s1_q && !s2_q && !s3_q && !hp_q && !mwr_q;
   wire fill_end = f_q && (fill_done_i || fill_err_i);
-  wire sweep_start = pend_q && !svc_q && !kill_q && !clear_q;
+
+  // Only a lookup that may start a fill loads the line address: a hit under
+  // a fill leaves fill_addr_o alone.
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) line_q <= {LineW{1'b0}};
+    else if (s3_q && !fbusy) line_q <= line_addr;
+  end
+  wire sweep_start = pend_q && !svc_q && !kill_q && !clear_q && !fbusy;
   wire sweep_req = invalidate_i || (ShortTag != 0 && mdrp_wr_i);
+  // The fill's line in the SRAM: the fill slot's D (without HitUnderMiss the
+  // tag address, which holds it for the whole fill).
+  wire [IdxW-1:0]   fline = Hum ? fline_q : tag_addr_q;
+  wire [SubW-1:0]   fsub  = Hum ? fsub_q : sub;
+  wire              fvu   = Hum ? fvu_q : vu_q;
   wire [SramAw-1:0] sram_line = {{SramPadW{1'b0}}, tag_addr_q, {SubW{1'b0}}};
+  wire [SramAw-1:0] sram_fline = {{SramPadW{1'b0}}, fline, {SubW{1'b0}}};
 
   always @* begin
     svc_d       = svc_q;
+    hp_d        = hp_q;
+    dq_d        = dq_q;
     mwr_d       = 1'b0;
     f_d         = f_q;
     ans_d       = ans_q;
     aerr_d      = aerr_q;
+    tail_d      = 1'b0;
     kill_d      = kill_q;
+    kw_d        = 1'b0;
+    fline_d     = fline_q;
+    fsub_d      = fsub_q;
+    fvu_d       = fvu_q;
     clear_d     = clear_q;
     pend_d      = pend_q | sweep_req;
     vol_d       = vol_q | invalidate_i;
@@ -321,21 +397,30 @@ module rbcvr_board_cache_ctrl #(
     if (d_now) tag_addr_d = dist_w;
 
     // Lookup.
-    if (hit) begin
+    if (hit_go) begin
       rsp_valid_d = vu_q ? 2'b10 : 2'b01;
       sram_oe_d   = 1'b1;
       sram_addr_d = sram_line | {{(SramAw-SubW){1'b0}}, sub};
       svc_d       = 1'b0;
+      hp_d        = 1'b0;
+    end else if (hit) begin
+      hp_d = 1'b1;
     end
     if (miss) begin
-      mwr_d = 1'b1;
-      f_d   = 1'b1;
+      mwr_d   = 1'b1;
+      f_d     = 1'b1;
+      fline_d = tag_addr_q;
+      fsub_d  = sub;
+      fvu_d   = vu_q;
+      if (Hum) svc_d = 1'b0;
     end
+    if (defer) dq_d = 1'b1;
+    if (replay) dq_d = 1'b0;
 
     // The fill: each word into the SRAM in the clock it is on CD.
     if (f_q && fill_valid_i) begin
       sram_we_d   = 1'b1;
-      sram_addr_d = sram_line | {{(SramAw-SubW){1'b0}}, fill_idx_i};
+      sram_addr_d = sram_fline | {{(SramAw-SubW){1'b0}}, fill_idx_i};
     end
     if (fill_end) begin
       f_d    = 1'b0;
@@ -345,20 +430,31 @@ module rbcvr_board_cache_ctrl #(
     end
     if (fill_perr_i) kill_d = 1'b1;
     if (answer_fill) begin
-      rsp_valid_d = vu_q ? 2'b10 : 2'b01;
+      rsp_valid_d = fvu ? 2'b10 : 2'b01;
       sram_oe_d   = !aerr_q;
-      sram_addr_d = sram_line | {{(SramAw-SubW){1'b0}}, sub};
+      sram_addr_d = sram_fline | {{(SramAw-SubW){1'b0}}, fsub};
       ans_d       = 1'b0;
-      svc_d       = 1'b0;
+      tail_d      = Hum;
+      if (!Hum) svc_d = 1'b0;
     end
 
     // The tag RAM's one port: the miss's tag, a failed line's clear, the sweep.
     if (mwr_q) begin
       tag_we    = 1'b1;
       tag_wdata = {1'b1, key};
-    end else if (kill_q) begin
+    end else if (kw_q) begin
       tag_we = 1'b1;
       kill_d = fill_perr_i;  // a parity error now needs a clear of its own
+    end else if (kill_q) begin
+      if (!Hum) begin
+        tag_we = 1'b1;
+        kill_d = fill_perr_i;
+      end else if (port_free) begin
+        // The tag address is the lookup slot's until its lookup is done:
+        // the clear waits for that, takes the address, and writes a clock later.
+        tag_addr_d = fline_q;
+        kw_d       = 1'b1;
+      end
     end
     if (clear_q) begin
       tag_we = 1'b1;
@@ -387,12 +483,14 @@ module rbcvr_board_cache_ctrl #(
       end
     end
 
-    // Offer ready for the next clock to one VU, when nothing is in service.
+    // Offer ready for the next clock to one VU, when the lookup slot is free.
     // A cache register write (an invalidate, a new MDRP) holds ready low from
     // the clock after it is on the pins, until its sweep has run: no request
-    // is looked up between the write and the sweep.
+    // is looked up between the write and the sweep. A failed line's clear
+    // holds it too, so the clear finds the tag address free.
     ready_d = 2'b00;
-    if (!svc_d && !clear_d && !pend_d && !hold_i) ready_d = pick1 ? 2'b10 : 2'b01;
+    if (!svc_d && !clear_d && !pend_d && !hold_i && !(Hum && (kill_q || kw_q)))
+      ready_d = pick1 ? 2'b10 : 2'b01;
   end
 
   always @(posedge clk_i or negedge rst_ni) begin
@@ -402,11 +500,18 @@ module rbcvr_board_cache_ctrl #(
       s2_q         <= 1'b0;
       s3_q         <= 1'b0;
       svc_q        <= 1'b0;
+      hp_q         <= 1'b0;
+      dq_q         <= 1'b0;
       mwr_q        <= 1'b0;
       f_q          <= 1'b0;
       ans_q        <= 1'b0;
       aerr_q       <= 1'b0;
+      tail_q       <= 1'b0;
       kill_q       <= 1'b0;
+      kw_q         <= 1'b0;
+      fline_q      <= {IdxW{1'b0}};
+      fsub_q       <= {SubW{1'b0}};
+      fvu_q        <= 1'b0;
       clear_q      <= 1'b1;  // the tag RAM powers up random: sweep it first
       pend_q       <= 1'b0;
       vol_q        <= 1'b0;
@@ -423,15 +528,22 @@ module rbcvr_board_cache_ctrl #(
       lookup_blk_q <= {BlkW{1'b0}};
     end else begin
       ready_q      <= ready_d;
-      s1_q         <= take;
+      s1_q         <= take || replay;
       s2_q         <= s1_q;
       s3_q         <= s2_q;
       svc_q        <= svc_d;
+      hp_q         <= hp_d;
+      dq_q         <= dq_d;
       mwr_q        <= mwr_d;
       f_q          <= f_d;
       ans_q        <= ans_d;
       aerr_q       <= aerr_d;
+      tail_q       <= tail_d;
       kill_q       <= kill_d;
+      kw_q         <= kw_d;
+      fline_q      <= fline_d;
+      fsub_q       <= fsub_d;
+      fvu_q        <= fvu_d;
       clear_q      <= clear_d;
       pend_q       <= pend_d;
       vol_q        <= vol_d;
@@ -443,7 +555,7 @@ module rbcvr_board_cache_ctrl #(
       sram_oe_q    <= sram_oe_d;
       tag_addr_q   <= tag_addr_d;
       status_q     <= {perr_d, err_d, clear_d | pend_d};
-      lookup_q     <= lk;
+      lookup_q     <= lk && !defer;
       hit_q        <= hit;
       lookup_blk_q <= {bz, by, bx};
     end

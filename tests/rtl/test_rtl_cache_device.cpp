@@ -193,7 +193,9 @@ class DeviceBench {
   uint64_t lookups = 0, hits = 0, fills = 0, aborts = 0, perrs = 0;
   uint64_t answers[2] = {0, 0};
   uint64_t max_wait_takes = 0;  // the other VU's takes while a VU's request waited
-  std::vector<uint64_t> hit_clocks, miss_clocks;  // take to rsp_valid
+  // Take to rsp_valid: hits with no fill out while they waited, hits under a
+  // fill (which wait for CD, or for the fill of their own line), misses.
+  std::vector<uint64_t> hit_clocks, hit_clocks_under_fill, miss_clocks;
   std::string first_failure;
 
  private:
@@ -210,6 +212,13 @@ class DeviceBench {
     uint64_t other_takes = 0;  // while this request waited
     uint32_t expect = 0;
     bool hit = false;
+    bool under_fill = false;  // a fill was out while this request waited
+  };
+  // A taken request, until its lookup is decided.
+  struct Taken {
+    BlockCoord block;
+    int vu;
+    uint32_t line;
   };
 
   void fail(uint64_t* counter, const std::string& what) {
@@ -254,6 +263,41 @@ class DeviceBench {
     if (t.req0_ready_o && t.req1_ready_o) fail(&protocol_faults, "ready to both VUs in one clock");
     const bool ready[2] = {bool(t.req0_ready_o), bool(t.req1_ready_o)};
     const bool rsp[2] = {bool(t.rsp0_valid_o), bool(t.rsp1_valid_o)};
+    // The lookup decided in the previous clock: before this clock's answers
+    // (a hit's answer comes in this clock) and takes (a take in this clock is
+    // behind it).
+    if (t.dbg_lookup_o) {
+      ++lookups;
+      hits += t.dbg_hit_o;
+      if (taken_.empty()) {
+        fail(&model_errors, "a lookup without a request");
+      } else {
+        const Taken e = taken_.front();
+        const BlockCoord b = e.block;
+        taken_.erase(taken_.begin());
+        if (t.dbg_blk_o != (b.x | b.y << 7 | b.z << 14)) fail(&model_errors, "the lookup's block is not the request's");
+        const bool want = golden.access(b);
+        if (bool(t.dbg_hit_o) != want)
+          fail(&model_errors, std::string("lookup ") + std::to_string(lookups) + ": device " +
+                                  (t.dbg_hit_o ? "hit" : "miss") + ", model " + (want ? "hit" : "miss"));
+        // The answer's latency class: a hit or a fill.
+        vu_[e.vu].hit = t.dbg_hit_o;
+        // A miss is the fill that starts now (a miss under a fill is not
+        // decided until that fill is over).
+        if (!t.dbg_hit_o) {
+          serving_ = e.vu;
+          serving_line_ = e.line;
+          serving_block_ = b;
+        }
+      }
+    }
+    // A fill is out, or ended so recently that its line is still held (its
+    // answer, the parity-error window, a failed line's clear).
+    if (t.fill_req_o || f_active_ || pci_drive_) since_fill_ = 0;
+    const bool fill_out = since_fill_ < kFillHeld;
+    ++since_fill_;
+    for (Vu& v : vu_)
+      if (v.out && fill_out) v.under_fill = true;
     for (int u = 0; u < 2; ++u) {
       Vu& v = vu_[u];
       if (rsp[u]) {
@@ -261,7 +305,7 @@ class DeviceBench {
           fail(&protocol_faults, "rsp_valid for VU " + std::to_string(u) + " with nothing outstanding");
         } else {
           if (cd != v.expect) fail(&data_errors, "VU " + std::to_string(u) + " got a wrong element");
-          (v.hit ? hit_clocks : miss_clocks).push_back(clock_ - v.taken_at);
+          (v.hit ? (v.under_fill ? hit_clocks_under_fill : hit_clocks) : miss_clocks).push_back(clock_ - v.taken_at);
           ++answers[u];
           v.out = false;
           v.pause = opt_.vu_pause_max ? int(rng_() % uint32_t(opt_.vu_pause_max + 1)) : 0;
@@ -274,31 +318,12 @@ class DeviceBench {
         v.valid = false;
         v.out = true;
         v.taken_at = clock_;
+        v.under_fill = fill_out;
         max_wait_takes = std::max(max_wait_takes, v.other_takes);
         const uint32_t a = element_address(base_, bits_, v.cell);
         v.expect = host_word(a);
-        serving_ = u;
-        serving_line_ = a >> 4;
-        serving_block_ = block_of(v.cell);
-        taken_.push_back(serving_block_);
+        taken_.push_back(Taken{block_of(v.cell), u, a >> 4});
         vu_[1 - u].other_takes += vu_[1 - u].valid;
-      }
-    }
-    if (t.dbg_lookup_o) {
-      ++lookups;
-      hits += t.dbg_hit_o;
-      if (taken_.empty()) {
-        fail(&model_errors, "a lookup without a request");
-      } else {
-        const BlockCoord b = taken_.front();
-        taken_.erase(taken_.begin());
-        if (t.dbg_blk_o != (b.x | b.y << 7 | b.z << 14)) fail(&model_errors, "the lookup's block is not the request's");
-        const bool want = golden.access(b);
-        if (bool(t.dbg_hit_o) != want)
-          fail(&model_errors, std::string("lookup ") + std::to_string(lookups) + ": device " +
-                                  (t.dbg_hit_o ? "hit" : "miss") + ", model " + (want ? "hit" : "miss"));
-        // The answer's latency class: a hit or a fill.
-        vu_[serving_].hit = t.dbg_hit_o;
       }
     }
     // The fill port, as the PCI device sees it this clock.
@@ -396,8 +421,10 @@ class DeviceBench {
   bool w_on_ = false, w_gap_ = false;
   Vu vu_[2];
   bool dry_[2] = {true, true};  // next_cell had no more for this VU
-  std::vector<BlockCoord> taken_;
-  int serving_ = 0;
+  std::vector<Taken> taken_;
+  int serving_ = 0;  // the VU whose miss the fill out is
+  static constexpr uint64_t kFillHeld = 6;
+  uint64_t since_fill_ = kFillHeld;
   uint32_t serving_line_ = 0;
   BlockCoord serving_block_;
   // The fill responder's registers.
@@ -531,6 +558,12 @@ void two_random_vus_equal_the_model() {
     EXPECT_GT(b.hits, b.lookups / 3) << "ray-like walks hit the cache";
     EXPECT_LT(b.hits, b.lookups) << "and miss it";
     for (uint64_t c : b.hit_clocks) ASSERT_EQ(c, kHitClocks) << "a hit's clocks from the take";
+    // Hits under a fill: answered from the SRAM while the other VU's fill is
+    // out, never sooner than a hit, and there are many (hit-under-miss).
+    for (uint64_t c : b.hit_clocks_under_fill) ASSERT_GE(c, kHitClocks) << "a hit's clocks from the take";
+    std::printf("seed %u: %zu hits with no fill out, %zu under a fill\n", seed, b.hit_clocks.size(),
+                b.hit_clocks_under_fill.size());
+    EXPECT_GT(b.hit_clocks_under_fill.size(), b.hit_clocks.size() / 10) << "hits are answered under a fill";
     EXPECT_LE(b.max_wait_takes, 1u) << "a waiting VU is served after at most one request of the other";
   }
 }
