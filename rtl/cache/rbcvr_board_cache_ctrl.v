@@ -306,10 +306,10 @@ module rbcvr_board_cache_ctrl #(
   reg              aerr_q, aerr_d;     // ... with nothing on CD (the fill failed)
   reg              tail_q, tail_d;     // the clock after the fill's answer (its last parity error)
   reg              kill_q, kill_d;     // clear the filled line's valid flag
-  reg              kw_q, kw_d;         // ... now: the tag address holds the filled line
-  reg  [IdxW-1:0]  fline_q, fline_d;   // the fill slot: the line's D
-  reg  [SubW-1:0]  fsub_q, fsub_d;     // ... the element's word in it
-  reg              fvu_q, fvu_d;       // ... the VU that waits for it
+  reg              kw_q, kw_d;         // ... the tag address walks to the filled line
+  reg  [IdxW-1:0]  fline_q;           // the fill slot: the line's D
+  reg  [SubW-1:0]  fsub_q;             // ... the element's word in it
+  reg              fvu_q;              // ... the VU that waits for it
   reg              clear_q, clear_d;   // the valid sweep runs
   reg              pend_q, pend_d;     // a sweep waits for the request in service
   reg              vol_q, vol_d;       // the waiting sweep is a new volume's
@@ -328,7 +328,7 @@ module rbcvr_board_cache_ctrl #(
   wire tag_hit = lk && tag_cmp == {1'b1, key};
   // The fill slot is in use (HitUnderMiss only: otherwise the lookup slot
   // covers it).
-  wire fbusy = Hum && (f_q || ans_q || tail_q || kill_q || kw_q);
+  wire fbusy = Hum && (f_q || ans_q || tail_q || kill_q);
   // While it is, a lookup that misses (a second fill waits for the first) or
   // that lands on the line being filled (its tag is already the new block's,
   // its words are not all there yet, or it may still be cleared) is not
@@ -336,18 +336,24 @@ module rbcvr_board_cache_ctrl #(
   // lookups are decided in the order they were taken, as the model has them.
   wire same_line = tag_addr_q == fline_q;
   wire defer = fbusy && lk && (!tag_hit || same_line);
-  wire hit   = tag_hit && !defer;
-  wire miss  = lk && !tag_hit && !defer;
+  wire hit   = tag_hit && !(fbusy && same_line);
+  wire miss  = lk && !tag_hit && !fbusy;
   wire replay = dq_q && !fbusy;
   wire answer_fill = ans_q && !fill_valid_i;
   // CD is free for a hit in the next clock unless the PCI device drives a
   // fill word on it or the fill's own answer takes it (always, with no fill).
   wire cd_free = !Hum || (!fill_valid_i && !ans_q);
   wire hit_go = (hit || hp_q) && cd_free;
-  // The lookup slot does not hold the tag address: a failed line may be
-  // cleared at the fill slot's D.
-  wire port_free = !take && !s1_q && !s2_q && !s3_q && !hp_q && !mwr_q;
+  // The SRAM address: the fill's line for its words and its answer, else
+  // the lookup's (a hit; don't care when neither strobe is high).
+  wire fill_addr_sel = fill_valid_i || ans_q;
+  wire slot_release = hit_go || (Hum ? miss : answer_fill);
+  // The lookup slot does not hold the tag address (it is free and takes
+  // nothing now, or its request is deferred and will form D again), nor does
+  // the miss's tag write: a failed line may be cleared at the fill slot's D.
+  wire port_free = (!svc_q || dq_q) && !take && !mwr_q;
   wire fill_end = f_q && (fill_done_i || fill_err_i);
+  wire last_line = tag_addr_q == LastLine;
 
   // Only a lookup that may start a fill loads the line address: a hit under
   // a fill leaves fill_addr_o alone.
@@ -366,7 +372,6 @@ module rbcvr_board_cache_ctrl #(
   wire [SramAw-1:0] sram_fline = {{SramPadW{1'b0}}, fline, {SubW{1'b0}}};
 
   always @* begin
-    svc_d       = svc_q;
     hp_d        = hp_q;
     dq_d        = dq_q;
     mwr_d       = 1'b0;
@@ -376,9 +381,6 @@ module rbcvr_board_cache_ctrl #(
     tail_d      = 1'b0;
     kill_d      = kill_q;
     kw_d        = 1'b0;
-    fline_d     = fline_q;
-    fsub_d      = fsub_q;
-    fvu_d       = fvu_q;
     clear_d     = clear_q;
     pend_d      = pend_q | sweep_req;
     vol_d       = vol_q | invalidate_i;
@@ -386,33 +388,30 @@ module rbcvr_board_cache_ctrl #(
     err_d       = (err_q & ~err_clear_i) | (f_q & fill_err_i);
     perr_d      = (perr_q & ~err_clear_i) | fill_perr_i;
     rsp_valid_d = 2'b00;
-    sram_addr_d = sram_addr_q;
+    sram_addr_d = fill_addr_sel ? sram_fline | {{(SramAw-SubW){1'b0}}, fill_valid_i ? fill_idx_i : fsub}
+                                : sram_line | {{(SramAw-SubW){1'b0}}, sub};
     sram_we_d   = 1'b0;
     sram_oe_d   = 1'b0;
     tag_addr_d  = tag_addr_q;
     tag_we      = 1'b0;
     tag_wdata   = {TagW{1'b0}};
 
-    if (take) svc_d = 1'b1;
+    // A take finds the lookup slot free (ready is offered only then), and a
+    // slot in use is freed by its hit's answer, by its miss (HitUnderMiss) or
+    // by the fill's answer; written so, the take from the pins is one term of
+    // ready_d, not a priority chain behind the compare.
+    svc_d = svc_q ? !slot_release : take;
     if (d_now) tag_addr_d = dist_w;
 
     // Lookup.
+    hp_d = (hit || hp_q) && !cd_free;
     if (hit_go) begin
       rsp_valid_d = vu_q ? 2'b10 : 2'b01;
       sram_oe_d   = 1'b1;
-      sram_addr_d = sram_line | {{(SramAw-SubW){1'b0}}, sub};
-      svc_d       = 1'b0;
-      hp_d        = 1'b0;
-    end else if (hit) begin
-      hp_d = 1'b1;
     end
     if (miss) begin
-      mwr_d   = 1'b1;
-      f_d     = 1'b1;
-      fline_d = tag_addr_q;
-      fsub_d  = sub;
-      fvu_d   = vu_q;
-      if (Hum) svc_d = 1'b0;
+      mwr_d = 1'b1;
+      f_d   = 1'b1;
     end
     if (defer) dq_d = 1'b1;
     if (replay) dq_d = 1'b0;
@@ -420,7 +419,6 @@ module rbcvr_board_cache_ctrl #(
     // The fill: each word into the SRAM in the clock it is on CD.
     if (f_q && fill_valid_i) begin
       sram_we_d   = 1'b1;
-      sram_addr_d = sram_fline | {{(SramAw-SubW){1'b0}}, fill_idx_i};
     end
     if (fill_end) begin
       f_d    = 1'b0;
@@ -432,10 +430,8 @@ module rbcvr_board_cache_ctrl #(
     if (answer_fill) begin
       rsp_valid_d = fvu ? 2'b10 : 2'b01;
       sram_oe_d   = !aerr_q;
-      sram_addr_d = sram_fline | {{(SramAw-SubW){1'b0}}, fsub};
       ans_d       = 1'b0;
       tail_d      = Hum;
-      if (!Hum) svc_d = 1'b0;
     end
 
     // The tag RAM's one port: the miss's tag, a failed line's clear, the sweep.
@@ -443,23 +439,29 @@ module rbcvr_board_cache_ctrl #(
       tag_we    = 1'b1;
       tag_wdata = {1'b1, key};
     end else if (kw_q) begin
-      tag_we = 1'b1;
-      kill_d = fill_perr_i;  // a parity error now needs a clear of its own
+      // The clear walks the tag address up (the sweep's counter) to the
+      // filled line and writes there: no multiplexer of its own in front of
+      // the tag address, whose D path is the device's longest; it is rare
+      // (a failed fill) and no request is taken meanwhile.
+      if (same_line) begin
+        tag_we = 1'b1;
+        kill_d = fill_perr_i;  // a parity error now needs a clear of its own
+      end else begin
+        kw_d = 1'b1;
+      end
     end else if (kill_q) begin
       if (!Hum) begin
         tag_we = 1'b1;
         kill_d = fill_perr_i;
       end else if (port_free) begin
-        // The tag address is the lookup slot's until its lookup is done:
-        // the clear waits for that, takes the address, and writes a clock later.
-        tag_addr_d = fline_q;
-        kw_d       = 1'b1;
+        // The tag address is the lookup slot's until its lookup is done.
+        kw_d = 1'b1;
       end
     end
-    if (clear_q) begin
-      tag_we = 1'b1;
-      tag_addr_d = tag_addr_q + 9'd1;
-      if (tag_addr_q == LastLine) clear_d = 1'b0;
+    if (clear_q || (kw_q && !same_line)) begin
+      tag_we     = clear_q;
+      tag_addr_d = last_line ? {IdxW{1'b0}} : tag_addr_q + 9'd1;
+      if (last_line) clear_d = 1'b0;
     end else if (sweep_start) begin
       clear_d    = 1'b1;
       pend_d     = sweep_req;
@@ -489,7 +491,7 @@ module rbcvr_board_cache_ctrl #(
     // is looked up between the write and the sweep. A failed line's clear
     // holds it too, so the clear finds the tag address free.
     ready_d = 2'b00;
-    if (!svc_d && !clear_d && !pend_d && !hold_i && !(Hum && (kill_q || kw_q)))
+    if (!svc_d && !clear_d && !pend_d && !hold_i && !(Hum && kill_q))
       ready_d = pick1 ? 2'b10 : 2'b01;
   end
 
@@ -541,9 +543,14 @@ module rbcvr_board_cache_ctrl #(
       tail_q       <= tail_d;
       kill_q       <= kill_d;
       kw_q         <= kw_d;
-      fline_q      <= fline_d;
-      fsub_q       <= fsub_d;
-      fvu_q        <= fvu_d;
+      // The fill slot follows the lookup slot while it is free, so it holds
+      // a miss's line, word and VU from the clock after the miss (a shallow
+      // enable instead of the compare's).
+      if (!fbusy) begin
+        fline_q <= tag_addr_q;
+        fsub_q  <= sub;
+        fvu_q   <= vu_q;
+      end
       clear_q      <= clear_d;
       pend_q       <= pend_d;
       vol_q        <= vol_d;
