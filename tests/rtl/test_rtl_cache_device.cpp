@@ -194,8 +194,9 @@ class DeviceBench {
   uint64_t answers[2] = {0, 0};
   uint64_t max_wait_takes = 0;  // the other VU's takes while a VU's request waited
   // Take to rsp_valid: hits with no fill out while they waited, hits under a
-  // fill (which wait for CD, or for the fill of their own line), misses.
-  std::vector<uint64_t> hit_clocks, hit_clocks_under_fill, miss_clocks;
+  // fill (which wait for CD, or for the fill of their own line), misses taken
+  // with no fill out, misses taken under another fill (which wait for it).
+  std::vector<uint64_t> hit_clocks, hit_clocks_under_fill, miss_clocks, miss_clocks_under_fill;
   std::string first_failure;
 
  private:
@@ -213,6 +214,7 @@ class DeviceBench {
     uint32_t expect = 0;
     bool hit = false;
     bool under_fill = false;  // a fill was out while this request waited
+    bool fill_at_take = false;  // ... already when it was taken
   };
   // A taken request, until its lookup is decided.
   struct Taken {
@@ -305,7 +307,10 @@ class DeviceBench {
           fail(&protocol_faults, "rsp_valid for VU " + std::to_string(u) + " with nothing outstanding");
         } else {
           if (cd != v.expect) fail(&data_errors, "VU " + std::to_string(u) + " got a wrong element");
-          (v.hit ? (v.under_fill ? hit_clocks_under_fill : hit_clocks) : miss_clocks).push_back(clock_ - v.taken_at);
+          if (v.hit)
+            (v.under_fill ? hit_clocks_under_fill : hit_clocks).push_back(clock_ - v.taken_at);
+          else
+            (v.fill_at_take ? miss_clocks_under_fill : miss_clocks).push_back(clock_ - v.taken_at);
           ++answers[u];
           v.out = false;
           v.pause = opt_.vu_pause_max ? int(rng_() % uint32_t(opt_.vu_pause_max + 1)) : 0;
@@ -318,7 +323,7 @@ class DeviceBench {
         v.valid = false;
         v.out = true;
         v.taken_at = clock_;
-        v.under_fill = fill_out;
+        v.under_fill = v.fill_at_take = fill_out;
         max_wait_takes = std::max(max_wait_takes, v.other_takes);
         const uint32_t a = element_address(base_, bits_, v.cell);
         v.expect = host_word(a);
@@ -696,7 +701,7 @@ TEST(RtlCacheDevice, AddressFormationForEveryBitsSetting) {
 TEST(RtlCacheDevice, MissClocks) {
   // With the PCI device's first word 0..1 clocks after fill_req and no gaps:
   // take t, lookup t+3, fill_req t+4, words on CD from t+5 or t+6 (four
-  // clocks), answered two clocks after fill_done.
+  // clocks), answered two clocks after fill_done, when no other fill is out.
   DeviceBench<Full> b({.seed = 41, .min_delay = 0, .max_delay = 0, .gap_percent = 0});
   b.set_base(0x40u << 4);
   b.set_bits({8, 8, 8});
@@ -713,6 +718,9 @@ TEST(RtlCacheDevice, MissClocks) {
   expect_clean(b);
   ASSERT_FALSE(b.miss_clocks.empty());
   for (uint64_t c : b.miss_clocks) EXPECT_EQ(c, kHitClocks + 1 + 1 + 4 + 1) << "a miss's clocks from the take";
+  // A miss taken under the other VU's fill is looked up again when that fill
+  // is over: never sooner.
+  for (uint64_t c : b.miss_clocks_under_fill) EXPECT_GT(c, kHitClocks + 1 + 1 + 4 + 1);
 }
 
 }  // namespace
