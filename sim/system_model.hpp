@@ -58,9 +58,12 @@ struct HostBus {
 // co-simulation, docs/rtl.md "Models against the board"): a hit from the
 // request's acceptance to the element at the unit, the clocks a fill takes
 // beyond the paper's 15, the host's bus clocks per ray beyond its data words
-// and per result.
+// and per result. The fill's extra clocks are fitted, not measured: 5 (a
+// fill 20 clocks to the unit) puts the model within +2.4 % to +5.2 % of the
+// board on the figure 14a frame, where the co-simulation's 21 gave +5.0 % to
+// +7.8 % (docs/rtl.md "The models against the board").
 inline constexpr int kBoardHitClocks = 6;
-inline constexpr int kBoardFillExtra = 6;
+inline constexpr int kBoardFillExtra = 5;
 inline constexpr int kBoardRayOverhead = 4;
 inline constexpr int kBoardResultClocks = 29;
 inline constexpr int kBoardFillHold = 13;
