@@ -9,7 +9,8 @@
 //
 // Clock by clock from a request taken in clock t (req_valid_i and ready):
 //   t     the granted VU's cell coordinates into the capture registers (they
-//         hold until the answer: nothing else is taken meanwhile), and
+//         hold until the answer, or with HitUnderMiss until the miss: nothing
+//         else is taken meanwhile), and
 //         |Xb-Mx|, |Yb-My|, |Zb-Mz| straight from the pins
 //   t+1   D = their sum into the tag RAM's address register; zh << sy | yh
 //         (Omega's first shift, by the snooped bits) registered
