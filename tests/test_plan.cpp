@@ -43,6 +43,29 @@ TEST(Plan, SaysWhichRayOrderItChose) {
   EXPECT_EQ(describe_plan(make_plan({pts[0]}, "a", 38), "a", 38).find("hilbert"), std::string::npos);
 }
 
+// With the board's co-simulated times on every point, the plan ranks by them,
+// though the transaction-level model orders the points the other way; one
+// point without them and it falls back to the best model all points have.
+TEST(Plan, RanksByTheBestModelEveryPointHas) {
+  std::vector<PointResult> pts = {point("a", "two-vus", 40, 3e6), point("a", "one-vu", 40, 2e6)};
+  pts[0].rtl.ns = 1e6;
+  pts[1].rtl.ns = 1.5e6;
+  pts[0].clocked.ns = 2.5e6;
+  pts[1].clocked.ns = 1.8e6;
+  Plan p = make_plan(pts, "a", 38);
+  EXPECT_EQ(p.ranked_by, RankModel::kRtl);
+  EXPECT_EQ(p.chosen->key, "two-vus");
+  const std::string text = describe_plan(p, "a", 38);
+  EXPECT_NE(text.find("co-simulated board"), std::string::npos) << text;
+  EXPECT_NE(text.find("(1.00 ms)"), std::string::npos) << text;  // the board's time, not the model's 3 ms
+  pts[1].rtl.ns = 0;  // one point lacks the RTL: the clocked model ranks
+  p = make_plan(pts, "a", 38);
+  EXPECT_EQ(p.ranked_by, RankModel::kClocked);
+  EXPECT_EQ(p.chosen->key, "one-vu");
+  pts[1].clocked.ns = 0;
+  EXPECT_EQ(make_plan(pts, "a", 38).ranked_by, RankModel::kTransaction);
+}
+
 TEST(Plan, NoPointMeetsAnImpossibleTarget) {
   const std::vector<PointResult> pts = {point("a", "x", 30, 1), point("a", "y", 31, 2)};
   const Plan p = make_plan(pts, "a", 60);
