@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Where the PCI bus time goes, per card configuration: stacked bars of line
 fills, ray writes, result reads, status reads, other and idle, from
-bench_rtl_system's Google Benchmark JSON, with the paper's 568 ms and its
-2x target as lines.
+bench_rtl_system's Google Benchmark JSON, with the paper's 568 ms, 2x and 4x
+the paper's frame rate as lines, and per bar the frame's limits where the
+benchmark measured them (the compulsory-miss bound, the bus bound of the
+run's own traffic, the VU bound) as short marks.
 
   /usr/bin/python3 scripts/charts/bus_time.py out/bench/board.json docs/figures/board_bus.png
 """
@@ -17,6 +19,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 PARTS = [("bus_fill_ms", "line fills"), ("bus_ray_ms", "ray writes"), ("bus_result_ms", "result reads"),
          ("bus_poll_ms", "status reads"), ("bus_other_ms", "other"), ("bus_idle_ms", "idle")]
 PAPER_MS = 568.0
+BOUNDS = [("compulsory_bound_ms", "bound: compulsory misses + host traffic", ("tab:purple", "solid")),
+          ("bus_bound_ms", "bound: this run's bus traffic", ("c", "dashed")),
+          ("vu_bound_ms", "bound: VUs, every fetch a hit", ("k", "solid"))]
 
 
 def main(argv):
@@ -40,6 +45,13 @@ def main(argv):
     ax.text(len(runs) - 0.5, PAPER_MS, " paper, 1 VU: 568 ms", va="bottom", ha="right", fontsize=8)
     ax.axhline(PAPER_MS / 2, color="k", linestyle=":", linewidth=1)
     ax.text(len(runs) - 0.5, PAPER_MS / 2, " 2x the paper: 284 ms", va="bottom", ha="right", fontsize=8)
+    ax.axhline(PAPER_MS / 4, color="k", linestyle="-.", linewidth=1)
+    ax.text(len(runs) - 0.5, PAPER_MS / 4, " 4x the paper: 142 ms", va="bottom", ha="right", fontsize=8)
+    for key, name, style in BOUNDS:
+        xs = [i for i, b in enumerate(runs) if key in b]
+        if xs:
+            ax.hlines([float(runs[i][key]) for i in xs], [i - 0.42 for i in xs], [i + 0.42 for i in xs],
+                      colors=style[0], linestyles=style[1], linewidth=2, label=name)
     ax.set_xticks(range(len(runs)))
     ax.set_xticklabels(labels, rotation=20, ha="right", fontsize=8)
     ax.set_ylabel("frame time on the PCI bus [ms]")

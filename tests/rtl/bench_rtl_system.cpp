@@ -18,6 +18,7 @@
 
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/perf/cache_model.hpp"
+#include "host_sw/perf/frame_bounds.hpp"
 #include "host_sw/perf/table1.hpp"
 #include "host_sw/perf/timing_model.hpp"
 #include "host_sw/preprocess/encoder.hpp"
@@ -133,6 +134,23 @@ void BM_RtlSystem(benchmark::State& state) {
   // thread), the figure to compare on a shared machine.
   state.counters["cpu_s"] = cpu;
   state.counters["clocks/cpu_s"] = cpu > 0 ? double(st.clocks) / cpu : 0;
+  // The limits on the same frame (host_sw/perf/frame_bounds.hpp), so a frame
+  // time reads as how close to which: the compulsory misses' fills at the
+  // board's bus clocks a fill plus the host traffic this run had (rays,
+  // results, status), the bus bound of this run's own traffic (the busy bus),
+  // and the VU bound (every raypoint a hit).
+  if (opt.card == sim::RtlCard::kBoard) {
+    BoundsParams bp;
+    bp.vus = vus;
+    bp.clocks_per_raypoint = sim::kBoardHitClocks + 3;
+    bp.fill_bus_clocks = sim::kBoardFillHold;
+    const FrameBounds fb = frame_bounds(trace_frame(f->img, weight_table().data(), f->frame, f->rays, 0), bp);
+    const double host_ms = ms(b.ray_writes + b.result_reads + b.polls);
+    state.counters["compulsory_lines"] = double(fb.distinct_lines);
+    state.counters["compulsory_bound_ms"] = fb.compulsory_fill_ns * 1e-6 + host_ms;
+    state.counters["bus_bound_ms"] = st.ns() * 1e-6 - ms(b.idle);
+    state.counters["vu_bound_ms"] = fb.vu_ns * 1e-6;
+  }
   state.counters["rays/s"] = wall > 0 ? double(f->rays.size()) / wall : 0;
 }
 
