@@ -30,3 +30,14 @@ verilate(rbcvr_rtl
   OPT_FAST -O2
   OPT_SLOW -O1
   OPT_GLOBAL -O2)
+# The paper's controller (HitUnderMiss = 0: one request from take to answer),
+# the board's alternative to hit-under-miss, run through the same suite.
+verilate(rbcvr_rtl
+  SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
+  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
+  TOP_MODULE rbcvr_cache_device
+  PREFIX Vrbcvr_cache_device_serial
+  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE -GHitUnderMiss=0
+  OPT_FAST -O2
+  OPT_SLOW -O1
+  OPT_GLOBAL -O2)

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "Vrbcvr_cache_device.h"
+#include "Vrbcvr_cache_device_serial.h"
 #include "Vrbcvr_cache_device_short.h"
 #include "hls/vu.hpp"
 #include "host_sw/perf/cache_model.hpp"
@@ -193,6 +194,7 @@ class DeviceBench {
   uint64_t lookups = 0, hits = 0, fills = 0, aborts = 0, perrs = 0;
   uint64_t answers[2] = {0, 0};
   uint64_t max_wait_takes = 0;  // the other VU's takes while a VU's request waited
+  uint64_t takes_during_fill = 0;  // requests taken while fill_req is high
   // Take to rsp_valid: hits with no fill out while they waited, hits under a
   // fill (which wait for CD, or for the fill of their own line), misses taken
   // with no fill out, misses taken under another fill (which wait for it).
@@ -324,6 +326,7 @@ class DeviceBench {
         v.out = true;
         v.taken_at = clock_;
         v.under_fill = v.fill_at_take = fill_out;
+        takes_during_fill += t.fill_req_o;
         max_wait_takes = std::max(max_wait_takes, v.other_takes);
         const uint32_t a = element_address(base_, bits_, v.cell);
         v.expect = host_word(a);
@@ -500,6 +503,7 @@ uint8_t rnd7(std::mt19937& g) { return uint8_t(g() % 128); }
 
 using Full = Vrbcvr_cache_device;        // 22-bit tags: the contract
 using Short = Vrbcvr_cache_device_short;  // ShortTag = 1: 16-bit tags, a sweep per MDRP
+using Serial = Vrbcvr_cache_device_serial;  // HitUnderMiss = 0: the paper's one request at a time
 
 TEST(RtlCacheDevice, ResetSweepsTheValidFlags) {
   DeviceBench<Full> b({.seed = 5});
@@ -566,9 +570,15 @@ void two_random_vus_equal_the_model() {
     // Hits under a fill: answered from the SRAM while the other VU's fill is
     // out, never sooner than a hit, and there are many (hit-under-miss).
     for (uint64_t c : b.hit_clocks_under_fill) ASSERT_GE(c, kHitClocks) << "a hit's clocks from the take";
-    std::printf("seed %u: %zu hits with no fill out, %zu under a fill\n", seed, b.hit_clocks.size(),
-                b.hit_clocks_under_fill.size());
-    EXPECT_GT(b.hit_clocks_under_fill.size(), b.hit_clocks.size() / 10) << "hits are answered under a fill";
+    std::printf("seed %u: %zu hits with no fill out, %zu under a fill, %llu takes during a fill\n", seed,
+                b.hit_clocks.size(), b.hit_clocks_under_fill.size(), (unsigned long long)b.takes_during_fill);
+    if constexpr (std::is_same_v<V, Vrbcvr_cache_device_serial>) {
+      // The paper's controller: nothing is taken while a fill is out.
+      EXPECT_EQ(b.takes_during_fill, 0u) << "one request at a time, from take to answer";
+    } else {
+      EXPECT_GT(b.takes_during_fill, 0u) << "requests are taken while a fill is out";
+      EXPECT_GT(b.hit_clocks_under_fill.size(), b.hit_clocks.size() / 10) << "hits are answered under a fill";
+    }
     EXPECT_LE(b.max_wait_takes, 1u) << "a waiting VU is served after at most one request of the other";
   }
 }
@@ -579,6 +589,10 @@ TEST(RtlCacheDevice, TwoRandomVusEqualTheModel) { two_random_vus_equal_the_model
 // (the variant measured beside the contract's 22 bits, docs/rtl_cache.md):
 // the same answers, and the lookups of the model swept at every new MDRP.
 TEST(RtlCacheDevice, ShortTagEqualsTheModelSweptPerMdrp) { two_random_vus_equal_the_model<Short>(); }
+
+// The board's controller without hit-under-miss (the paper's, docs/rtl_cache.md):
+// the same answers and lookups, and no request taken while a fill is out.
+TEST(RtlCacheDevice, SerialControllerEqualsTheModel) { two_random_vus_equal_the_model<Serial>(); }
 
 TEST(RtlCacheDevice, NeitherVuStarves) {
   // Both VUs ask again in the clock after their answer, always.
