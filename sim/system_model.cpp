@@ -87,12 +87,7 @@ class CachedPciPorts {
       p.answer_at = take + uint64_t(cfg_.hit_clocks);
       return;
     }
-    p.fill = true;
-    const uint64_t start = bus_free_at_ > take ? bus_free_at_ : take;
-    const int hold = cfg_.host.fill_hold > 0 ? cfg_.host.fill_hold : cfg_.pci.fill_clocks();
-    p.answer_at = start + uint64_t(cfg_.pci.fill_clocks());
-    bus_free_at_ = start + uint64_t(hold);
-    st_.bus_clocks += uint64_t(hold);
+    start_fill(p, take);
     fill_block_ = p.block;
     fill_busy_until_ = p.answer_at - uint64_t(cfg_.host.fill_release) - 1;
   }
@@ -125,14 +120,21 @@ class CachedPciPorts {
           p.answer_at = pend_[u].answer_at;
     } else {
       ++st_.misses;
-      p.fill = true;
-      const uint64_t start = bus_free_at_ > now_ ? bus_free_at_ : now_;
-      const int hold = cfg_.host.fill_hold > 0 ? cfg_.host.fill_hold : cfg_.pci.fill_clocks();
-      p.answer_at = start + uint64_t(cfg_.pci.fill_clocks());
-      bus_free_at_ = start + uint64_t(hold);
+      start_fill(p, now_);
       ctrl_free_at_ = p.answer_at - uint64_t(cfg_.hit_clocks - cfg_.host.hit_busy);
-      st_.bus_clocks += uint64_t(hold);
     }
+  }
+
+  // A miss taken in clock `take`: its fill starts when the bus is free,
+  // holds it fill_hold clocks (all of the fill without one) and answers the
+  // unit fill_clocks after its start.
+  void start_fill(Pending& p, uint64_t take) {
+    p.fill = true;
+    const uint64_t start = bus_free_at_ > take ? bus_free_at_ : take;
+    const int hold = cfg_.host.fill_hold > 0 ? cfg_.host.fill_hold : cfg_.pci.fill_clocks();
+    p.answer_at = start + uint64_t(cfg_.pci.fill_clocks());
+    bus_free_at_ = start + uint64_t(hold);
+    st_.bus_clocks += uint64_t(hold);
   }
 
   void hold_bus(int clocks) {

@@ -183,8 +183,8 @@ const Registration reg(
                    "run the card's RTL VU and its HLS twin (hls::VuFit on the board, hls::Vu on k1) on the same "
                    "input stream and print the first difference");
       sub.add_flag("--hit-under-miss", a->hit_under_miss,
-                   "the cache controller serves the other VU's hits while a fill is on the bus (default: one "
-                   "request at a time, as the paper's)");
+                   "with --card k1: its cache controller serves the other VU's hits while a fill is on the bus "
+                   "(default: one request at a time, as the paper's); the board's cache device has it built in");
       sub.add_flag("--poll", a->poll, "the host polls STATUS instead of waiting for the card's INTA#");
       sub.add_option("-o,--output", a->out, "write the RTL's results.bin here");
       sub.add_flag("-q,--quiet", a->quiet, "no progress on stderr");

@@ -248,7 +248,8 @@ struct RtlSystem::Impl {
       throw Error("rtl system: poll gaps must be 0 <= poll_gap <= poll_gap_max");
     if (opt.card == RtlCard::kBoard) {
       if (opt.hit_under_miss && opt.vus == 2)
-        throw Error("rtl system: hit-under-miss exists only on the k1 card (the board has the paper's controller)");
+        throw Error("rtl system: --hit-under-miss selects the k1 card's variant; the board's cache device has hit-under-miss "
+              "built in (HitUnderMiss = 1, docs/rtl_cache.md)");
       if (opt.vus == 1) card = std::make_unique<VerilatedCard<Vrbcvr_board1>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
       else card = std::make_unique<VerilatedCard<Vrbcvr_board>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
     } else if (opt.vus == 1) {

@@ -92,6 +92,7 @@ struct RtlSystemOptions {
   // The k+1 card only. false: the paper's cache controller, one request at a
   // time (Vrbcvr_top); true: it serves the other VU's hits while a fill is on
   // the bus (HIT_UNDER_MISS = 1, Vrbcvr_top_hum). With one VU both are the same.
+  // The board's cache device has hit-under-miss built in (HitUnderMiss = 1).
   bool hit_under_miss = false;
   // Non-zero: the card's registers start from Verilator's randReset(2) with
   // this seed and the cache SRAM powers up random; with faults, also the
