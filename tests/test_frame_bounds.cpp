@@ -33,16 +33,13 @@ TEST(FrameBounds, CountsDistinctLinesAndRaypoints) {
   p.vus = 2;
   p.clocks_per_raypoint = 9;
   p.fill_bus_clocks = 13;
-  p.ray_bus_clocks = 20;
-  p.result_bus_clocks = 29;
   const FrameBounds fb = frame_bounds(t, p);
   EXPECT_EQ(fb.rays, 3u);
   EXPECT_EQ(fb.raypoints, 5u);
   EXPECT_EQ(fb.distinct_lines, 3u);
   EXPECT_DOUBLE_EQ(fb.compulsory_fill_ns, 3 * 13 * 30.0);
-  EXPECT_DOUBLE_EQ(fb.host_ns, 3 * (20 + 29) * 30.0);
   EXPECT_DOUBLE_EQ(fb.vu_ns, 5 * 9 * 30.0 / 2);
-  EXPECT_DOUBLE_EQ(fb.bound_ns(), fb.compulsory_ns());
+  EXPECT_DOUBLE_EQ(fb.bound_ns(), fb.compulsory_fill_ns);
   p.vus = 1;
   p.clocks_per_raypoint = 100;  // a slow unit: the VU bound is the limit
   EXPECT_DOUBLE_EQ(frame_bounds(t, p).bound_ns(), 5 * 100 * 30.0);
@@ -63,7 +60,7 @@ TEST(FrameBounds, RejectsParametersOutOfRange) {
   p.clocks_per_raypoint = 0;
   EXPECT_THROW(frame_bounds(t, p), Error);
   p = BoundsParams{};
-  p.ray_bus_clocks = -1;
+  p.fill_bus_clocks = 0;
   EXPECT_THROW(frame_bounds(t, p), Error);
 }
 

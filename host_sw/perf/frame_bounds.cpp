@@ -10,8 +10,8 @@ namespace rbcvr {
 
 FrameBounds frame_bounds(const FrameTrace& trace, const BoundsParams& p) {
   if (p.vus < 1 || p.vus > 2) throw Error("frame bounds: vus is " + std::to_string(p.vus) + ", not 1 or 2");
-  if (p.clocks_per_raypoint < 1 || p.fill_bus_clocks < 1 || p.ray_bus_clocks < 0 || p.result_bus_clocks < 0)
-    throw Error("frame bounds: clocks a raypoint and a fill must be at least 1, host clocks at least 0");
+  if (p.clocks_per_raypoint < 1 || p.fill_bus_clocks < 1)
+    throw Error("frame bounds: clocks a raypoint and a fill must be at least 1");
   FrameBounds b;
   b.rays = trace.rays();
   b.raypoints = trace.points.size();
@@ -22,7 +22,6 @@ FrameBounds frame_bounds(const FrameTrace& trace, const BoundsParams& p) {
   std::sort(lines.begin(), lines.end());
   b.distinct_lines = uint64_t(std::unique(lines.begin(), lines.end()) - lines.begin());
   b.compulsory_fill_ns = double(b.distinct_lines) * p.fill_bus_clocks * kPciClockNs;
-  b.host_ns = double(b.rays) * (p.ray_bus_clocks + p.result_bus_clocks) * kPciClockNs;
   b.vu_ns = double(b.raypoints) * p.clocks_per_raypoint * kPciClockNs / p.vus;
   return b;
 }

@@ -30,8 +30,7 @@ def load(path):
             d = json.loads(line)
             key = d.get("key", "").split("|")
             vus = next((int(k[1:]) for k in key if k.startswith("v") and k[1:].isdigit()), 0)
-            order = "hilbert" if any(k == "hilbert" for k in key) else ""
-            name = key[0] + (" hilbert" if order else "")
+            name = key[0] + (" hilbert" if "hilbert" in key else "")
             if not d.get("rtl_ns") or not d.get("clocked_ns"):
                 raise SystemExit(f"{path}:{n}: point {d.get('key')} has no rtl_ns or clocked_ns "
                                  "(run the sweep with --clocked --rtl)")

@@ -16,8 +16,9 @@ redirections split off). Each command is checked by what it invokes:
 - `rbcvr ...` in inline code spans of prose: the subcommand exists and every
   --option it spells is in its --help.
 
-The commands marked below as cheap also run for real, in order, in a scratch
-directory (the README's walk-through on small inputs), and must exit 0.
+With --run, the README walk-through's rbcvr lines also run for real, in
+order, in a scratch directory, and must exit 0: all but those EXPENSIVE
+names below (with the reason), which are parsed only.
 
 Usage: test_doc_commands.py --source DIR --cli PATH [--build DIR] [--run]
 """
