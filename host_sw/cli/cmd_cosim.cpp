@@ -27,7 +27,7 @@ namespace {
 
 struct CosimArgs {
   std::string dir, scene, out, trace, card = "board";
-  int vus = 2, threads = 0;
+  int vus = 2, threads = 0, host_latency_timer = 0;
   uint32_t seed = 0;
   bool faults = false, lockstep = false, quiet = false, hit_under_miss = false, poll = false;
 };
@@ -90,6 +90,7 @@ int run_cosim(const CosimArgs& a) {
     so.faults = a.faults;
     so.hit_under_miss = a.hit_under_miss;
     so.interrupts = !a.poll;
+    so.host_latency_timer = a.host_latency_timer;
     so.trace_path = a.trace;
     if (!a.quiet) {
       so.progress_every = 1u << 22;
@@ -103,9 +104,11 @@ int run_cosim(const CosimArgs& a) {
     const sim::RtlSystemStats st = sys.run_frame(setup.weights, tv.frame, tv.rays, got);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const sim::BusCycles& b = st.bus;
-    std::printf("rtl %s, %d VU%s%s, host %s: %zu rays, %llu raypoints\n", a.card.c_str(), a.vus, a.vus > 1 ? "s" : "",
-                a.vus > 1 && a.hit_under_miss ? ", hit-under-miss cache" : "",
-                a.poll ? "polling STATUS" : "on INTA#", tv.rays.size(),
+    const std::string host_lt =
+        a.host_latency_timer ? ", latency timer " + std::to_string(a.host_latency_timer) : std::string();
+    std::printf("rtl %s, %d VU%s%s, host %s%s: %zu rays, %llu raypoints\n", a.card.c_str(), a.vus,
+                a.vus > 1 ? "s" : "", a.vus > 1 && a.hit_under_miss ? ", hit-under-miss cache" : "",
+                a.poll ? "polling STATUS" : "on INTA#", host_lt.c_str(), tv.rays.size(),
                 static_cast<unsigned long long>(st.raypoints));
     std::printf("clocks %llu = %.3f ms at 33 MHz; fetches %llu, hits %llu, misses %llu, hit ratio %.1f%%\n",
                 static_cast<unsigned long long>(st.clocks), st.ns() * 1e-6, static_cast<unsigned long long>(st.fetches),
@@ -186,6 +189,11 @@ const Registration reg(
                    "with --card k1: its cache controller serves the other VU's hits while a fill is on the bus "
                    "(default: one request at a time, as the paper's); the board's cache device has it built in");
       sub.add_flag("--poll", a->poll, "the host polls STATUS instead of waiting for the card's INTA#");
+      sub.add_option("--host-latency-timer", a->host_latency_timer,
+                     "the host CPU's PCI latency timer in clocks: once it has run out and GNT# is gone, the host "
+                     "ends its ray burst so that a waiting line fill gets the bus (default: 255, or 16 with "
+                     "--faults)")
+          ->check(CLI::Range(1, 255));
       sub.add_option("-o,--output", a->out, "write the RTL's results.bin here");
       sub.add_flag("-q,--quiet", a->quiet, "no progress on stderr");
       add_threads(sub, a->threads);

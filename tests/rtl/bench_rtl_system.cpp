@@ -98,7 +98,8 @@ void BM_RtlSystem(benchmark::State& state) {
   state.SetLabel(std::string(sim::rtl_card_name(opt.card)) + " " + kFrames[state.range(0)] +
                  (vus == 1 ? " 1 VU" : " 2 VUs") +
                  (vus == 2 && opt.hit_under_miss ? " hit-under-miss" : "") +
-                 (opt.interrupts ? "" : " polling"));
+                 (opt.interrupts ? "" : " polling") +
+                 (opt.host_latency_timer ? " host LT " + std::to_string(opt.host_latency_timer) : ""));
   sim::RtlSystemStats st;
   double wall = 0, cpu = 0;
   for (auto _ : state) {
@@ -191,6 +192,8 @@ void BM_Models(benchmark::State& state) {
 BENCHMARK(BM_RtlSystem)
     // The board: the figure 14a frame in 8x8 blocks and in Hilbert order, MIP; 1 and 2 VUs.
     ->ArgsProduct({{1, 3, 0}, {1, 2}, {0}, {0}, {8}, {0}, {0}})
+    // The board's bus knob: the host's latency timer cuts its ray bursts for a fill.
+    ->ArgsProduct({{1, 3}, {2}, {0}, {2, 4, 8, 16}, {8}, {0}, {0}})
     // The k+1 study card, as docs/rtl.md measured it before the board.
     ->ArgsProduct({{0, 1}, {1, 2}, {0}, {0}, {8}, {0}, {1}})
     ->Args({0, 2, 0, 0, 8, 1, 1})

@@ -52,6 +52,30 @@ TEST(RtlSystemCli, CosimLockstep) {
   EXPECT_NE(log.find(" rays byte for byte"), std::string::npos) << log;
 }
 
+uint64_t clocks_of(const std::string& log) {
+  const size_t at = log.find("\nclocks ");
+  return at == std::string::npos ? 0 : std::stoull(log.substr(at + 8));
+}
+
+// A short host latency timer cuts the host's ray bursts for a waiting line
+// fill: the same answers in fewer clocks (the mip frame: 118,320 against
+// 125,812), and a timer of 0 is refused by name.
+TEST(RtlSystemCli, CosimHostLatencyTimer) {
+  const std::string dir = test::vectors_dir("mip");
+  std::string full, short_lt;
+  ASSERT_EQ(cli("cosim " + dir + " -q", &full), 0) << full;
+  ASSERT_EQ(cli("cosim " + dir + " -q --host-latency-timer 4", &short_lt), 0) << short_lt;
+  EXPECT_NE(short_lt.find("latency timer 4"), std::string::npos) << short_lt;
+  EXPECT_NE(short_lt.find(" rays byte for byte"), std::string::npos) << short_lt;
+  EXPECT_NE(short_lt.find(" rays equal"), std::string::npos) << short_lt;
+  ASSERT_GT(clocks_of(full), 0u) << full;
+  EXPECT_LT(clocks_of(short_lt), clocks_of(full)) << short_lt;
+  std::string log;
+  EXPECT_EQ(cli("cosim " + dir + " -q --host-latency-timer 0", &log), 1);
+  EXPECT_NE(log.find("--host-latency-timer"), std::string::npos) << log;
+  EXPECT_EQ(lines(log), 1) << log;
+}
+
 TEST(RtlSystemCli, CosimProgressGoesToStderr) {
   std::string log;
   ASSERT_EQ(test::run_command(kCli + " cosim " + test::vectors_dir("mip") + " 2>&1 >/dev/null", &log), 0) << log;
