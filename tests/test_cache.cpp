@@ -70,6 +70,16 @@ uint32_t brute_block_index(const BlockCoord& b, const FrameParams& f) {
   const uint32_t wx = 1u << (f.map.bx - 1), wy = 1u << (f.map.by - 1);
   return (b.z * wy + b.y) * wx + b.x;
 }
+// x | y << 7 | z << 14 folded by XOR into `bits`-bit pieces, bit by bit.
+uint32_t brute_hash(const BlockCoord& b, int lines) {
+  int bits = 1;
+  while ((1 << bits) < lines) ++bits;
+  const uint64_t v = uint64_t(b.x) + (uint64_t(b.y) << 7) + (uint64_t(b.z) << 14);
+  uint32_t r = 0;
+  for (int i = 0; i < 21; ++i)
+    if ((v >> i) & 1u) r ^= 1u << (i % bits);
+  return r;
+}
 
 // Hits of every organisation over `seq` (frames change MDRP at the given
 // positions), counted once by the model and once by brute force.
@@ -91,6 +101,7 @@ void expect_matches_brute_force(const std::vector<BlockCoord>& seq, const std::v
         case CacheKind::kManhattan: hit = direct.access(brute_manhattan(seq[i], f) % lines, seq[i]); break;
         case CacheKind::kDirectAddress: hit = direct.access(brute_block_index(seq[i], f) % lines, seq[i]); break;
         case CacheKind::kLru: hit = lru.access(seq[i]); break;
+        case CacheKind::kHashed: hit = direct.access(brute_hash(seq[i], lines) % lines, seq[i]); break;
       }
       brute_hits += hit;
     }

@@ -225,7 +225,7 @@ const Registration reg(
       sub.add_option("--rmax", a->rmax, "skip radii 0..7, comma-separated")->capture_default_str();
       sub.add_option("--step", a->step, "ray steps, comma-separated")->capture_default_str();
       sub.add_option("--cue", a->cue, "depth cueing: on, off, or on,off")->capture_default_str();
-      sub.add_option("--cache", a->cache, "cache organisations: none, manhattan, address, lru")->capture_default_str();
+      sub.add_option("--cache", a->cache, "cache organisations: none, manhattan, address, lru, hash (direct mapped by XOR-folded block coordinates)")->capture_default_str();
       sub.add_option("--lines", a->lines, "cache lines, comma-separated")->capture_default_str();
       sub.add_option("--block", a->block, "screen block edges, comma-separated")->capture_default_str();
       sub.add_option("--order", a->order, "ray issue orders: blocks (square screen blocks), hilbert, comma-separated")

@@ -91,6 +91,24 @@ class AddressCache : public DirectMapped {
   AddressMap map_{8, 8, 8};
 };
 
+// Direct mapped on hashed_index: the index has the fewest bits that
+// number every line, and a cache whose size is not a power of two takes it
+// modulo the lines (as DirectMapped does).
+class HashedCache : public DirectMapped {
+ public:
+  explicit HashedCache(int lines) : DirectMapped(lines) {
+    while (bits_ < 21 && (1 << bits_) < lines) ++bits_;
+  }
+  void begin_frame(const FrameParams&) override {}
+  std::string name() const override { return "hash"; }
+
+ protected:
+  uint32_t index(const BlockCoord& b) const override { return hashed_index(b, bits_); }
+
+ private:
+  int bits_ = 1;
+};
+
 // Fully associative with least-recently-used replacement: the upper bound a
 // cache of this capacity can reach without knowing the future.
 class LruCache : public BlockCache {
@@ -133,6 +151,7 @@ std::unique_ptr<BlockCache> make_cache(CacheKind kind, int lines) {
     case CacheKind::kManhattan: return std::make_unique<ManhattanCache>(lines);
     case CacheKind::kDirectAddress: return std::make_unique<AddressCache>(lines);
     case CacheKind::kLru: return std::make_unique<LruCache>(lines);
+    case CacheKind::kHashed: return std::make_unique<HashedCache>(lines);
   }
   throw Error("cache: unknown kind " + std::to_string(int(kind)));
 }
@@ -140,7 +159,7 @@ std::unique_ptr<BlockCache> make_cache(CacheKind kind, int lines) {
 CacheKind parse_cache_kind(const std::string& name) {
   for (CacheKind k : kAllCacheKinds)
     if (cache_kind_name(k) == name) return k;
-  throw Error("cache: unknown organisation '" + name + "' (known: none, manhattan, address, lru)");
+  throw Error("cache: unknown organisation '" + name + "' (known: none, manhattan, address, lru, hash)");
 }
 
 std::string cache_kind_name(CacheKind kind) {
@@ -149,6 +168,7 @@ std::string cache_kind_name(CacheKind kind) {
     case CacheKind::kManhattan: return "manhattan";
     case CacheKind::kDirectAddress: return "address";
     case CacheKind::kLru: return "lru";
+    case CacheKind::kHashed: return "hash";
   }
   return "unknown";
 }

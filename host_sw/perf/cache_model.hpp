@@ -17,6 +17,10 @@ enum class CacheKind {
   kManhattan,      // the paper's: direct mapped by Manhattan distance to the MDRP
   kDirectAddress,  // direct mapped by memory address (block index mod lines)
   kLru,            // fully associative, least recently used
+  // Direct mapped by the block coordinates x | y << 7 | z << 14 XOR-folded
+  // into the index's bits: a tag store in the cache SRAM, which holds
+  // thousands of lines where the XC4013's CLB RAM holds 384 tags.
+  kHashed,
 };
 
 struct BlockCoord {
@@ -36,12 +40,12 @@ class BlockCache {
 };
 
 std::unique_ptr<BlockCache> make_cache(CacheKind kind, int lines = kCacheLines);
-CacheKind parse_cache_kind(const std::string& name);  // "none", "manhattan", "address", "lru"
+CacheKind parse_cache_kind(const std::string& name);  // "none", "manhattan", "address", "lru", "hash"
 
 // The inverse of parse_cache_kind, and every kind in a fixed order (for sweeps).
 std::string cache_kind_name(CacheKind kind);
 inline constexpr CacheKind kAllCacheKinds[] = {CacheKind::kNone, CacheKind::kManhattan,
-                                               CacheKind::kDirectAddress, CacheKind::kLru};
+                                               CacheKind::kDirectAddress, CacheKind::kLru, CacheKind::kHashed};
 
 // A block's coordinates in one word, x | y << 8 | z << 16 (block coordinates
 // are at most 127), for keys and traces; unpack_block is its inverse.
@@ -55,6 +59,17 @@ inline constexpr BlockCoord block_of_cell(uint32_t x, uint32_t y, uint32_t z) { 
 inline constexpr uint32_t manhattan_distance(const BlockCoord& b, const uint8_t m[3]) {
   auto d = [](uint32_t u, uint32_t v) { return u > v ? u - v : v - u; };
   return d(b.x, m[0]) + d(b.y, m[1]) + d(b.z, m[2]);
+}
+
+// The hashed cache's line index for a cache of 2^bits lines: the 21 bits of
+// x | y << 7 | z << 14 cut into bits-wide pieces, XORed together. Neighbours
+// in x fall on neighbouring lines and the y and z strides, which collide in
+// a power-of-two address map, are spread over the index.
+inline constexpr uint32_t hashed_index(const BlockCoord& b, int bits) {
+  uint32_t v = (b.x & 0x7Fu) | (b.y & 0x7Fu) << 7 | (b.z & 0x7Fu) << 14, r = 0;
+  const uint32_t mask = (1u << bits) - 1;
+  for (; v != 0; v >>= bits) r ^= v & mask;
+  return r;
 }
 
 }  // namespace rbcvr
