@@ -1,5 +1,5 @@
 #!/bin/sh
-# Issue 12's study: the sweeps over the scene suite (resumable: rerun to
+# The study: the sweeps over the scene suite (resumable: rerun to
 # continue), the Table 1 distance sweeps, the stability suite, then the charts
 # and docs/REPORT.md. Usage: scripts/report.sh [BUILD_DIR] [RESULTS_DIR]
 # SIZE (rays a side of the encoder, walk-through and truth tables, default

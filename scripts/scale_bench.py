@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue 14's scale benchmark (docs/scale.md).
+"""The scale benchmark (docs/scale.md).
 
 Times three jobs with 1 and 2 MPI ranks (medians of --repeats runs, each run's
 outputs fresh): a small sweep, a small RTL regression and a 1024x1024 frame

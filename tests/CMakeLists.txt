@@ -36,6 +36,6 @@ if(RBCVR_BUILD_BENCHMARKS)
   endforeach()
 endif()
 
-# Issue 14: the same commands on two MPI ranks (registered only with MPI and mpirun).
+# The same commands on two MPI ranks (registered only with MPI and mpirun).
 add_subdirectory(scale)
 add_subdirectory(docs)

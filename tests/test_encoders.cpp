@@ -1,4 +1,4 @@
-// Issue 12's encoders that the same VU decodes: each must fill a valid
+// The alternative encoders that the same VU decodes: each must fill a valid
 // element (non-empty, Dc <= Cu), the paper's BTC must stay byte for byte,
 // the least-squares encoder must be the least-squares one (checked against
 // brute force over all 4096 partitions), and the threshold encoder must put

@@ -1,4 +1,4 @@
-// Issue 12's stability cases: scenes built to make a method fail. Each test
+// Stability cases: scenes built to make a method fail. Each test
 // asserts what must hold (no crash, frames unchanged by skipping, bounded
 // error) and prints one "STABILITY|case|psnr|psnr_rays|hit_ratio|raypoints|
 // modeled_ms" line that scripts/report.sh copies into docs/REPORT.md.

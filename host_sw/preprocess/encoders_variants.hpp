@@ -1,7 +1,7 @@
 // Encoders that fill the same 32-bit code element as the paper's BTC (docs/design.md
 // section 4: Cu, Dc, 12 decision bits, tag), so the unchanged VU and weight
 // PROM decode them: only the host's choice of the two levels and of which
-// voxels take the upper one differs. Issue 12 judges them on rendered frames.
+// voxels take the upper one differs. The study (docs/REPORT.md) judges them on rendered frames.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -1,4 +1,4 @@
-// Issue 12's speed-against-accuracy sweep: a scene suite (a small JSON file
+// The speed-against-accuracy sweep: a scene suite (a small JSON file
 // checked into tests/data/suite/) times a grid of configurations; every point
 // is golden against the float ref on the same rays (PSNR/SSIM of the composed
 // frame and over the pixels that get a ray) plus the raypoints, hit ratio and

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue 12's charts and docs/REPORT.md from the JSON that `rbcvr sweep`,
+"""The study's charts and docs/REPORT.md from the JSON that `rbcvr sweep`,
 `rbcvr table1` and tests/test_stability wrote (scripts/report.sh runs it).
 Usage: report.py RESULTS_DIR REPO_ROOT"""
 import glob

@@ -1,4 +1,4 @@
-# Issue 14's MPI runs (docs/scale.md): two ranks against one process, byte
+# The MPI runs (docs/scale.md): two ranks against one process, byte
 # for byte, and ranks that fail or die. Registered only when rbcvr is built
 # with MPI and mpirun is installed; each case takes seconds.
 # The layer in one process: built and run with or without MPI.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 14's MPI checks (docs/scale.md), one case a ctest test: a run on two
+# The MPI checks (docs/scale.md), one case a ctest test: a run on two
 # ranks against the same run in one process, byte for byte, and ranks that
 # fail or die. Environment (from tests/scale/CMakeLists.txt): RBCVR (the
 # binary), MPIRUN, SRC (the repository), WORK (a scratch directory).
