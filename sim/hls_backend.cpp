@@ -4,10 +4,9 @@
 #include <string>
 
 #include "hls/vu.hpp"
+#include "hls/vu_fit.hpp"
 #include "host_sw/common/error.hpp"
-#include "host_sw/common/parallel.hpp"
-#include "sim/clock_loop.hpp"
-#include "sim/hls_fit_backend.hpp"
+#include "sim/chunked_backend.hpp"
 #include "sim/system_model.hpp"
 
 namespace rbcvr::sim {
@@ -16,16 +15,9 @@ bool run_hls_rays(const RbcImage& img, const uint8_t* weights, const FrameParams
                   size_t n, RayResult* results, const IdealMemory::Config& mem, UnitRunStats* stats,
                   uint64_t max_clocks) {
   hls::Vu vu;
-  IdealPorts ports(img, frame.base, mem);
-  if (max_clocks == 0) max_clocks = clock_limit(n, 8);
-  const LoopStats ls = run_clocked(&vu, 1, ports, weights, frame, rays, n, results, max_clocks);
-  if (stats) {
-    stats->clocks = ls.clocks;
-    stats->raypoints = ls.raypoints;
-    stats->requests = ports.requests();
-    stats->errors = ls.errors || ports.bad_addresses() != 0;
-  }
-  return ls.finished;
+  const UnitRunStats s = run_unit_rays(vu, img, weights, frame, rays, n, results, mem, max_clocks);
+  if (stats) *stats = s;
+  return s.finished;
 }
 
 }  // namespace rbcvr::sim
@@ -33,45 +25,9 @@ bool run_hls_rays(const RbcImage& img, const uint8_t* weights, const FrameParams
 namespace rbcvr {
 namespace {
 
-class HlsBackend : public VuBackend {
- public:
-  explicit HlsBackend(const BackendOptions& o) : threads_(o.threads) { mem_.latency = o.memory_latency; }
-  std::string name() const override { return "hls"; }
-  RunStats run(const FrameSetup& setup, const std::vector<RayParams>& rays, std::vector<RayResult>& results) override {
-    check_frame(setup);
-    check_rays(rays);
-    results.assign(rays.size(), RayResult{});
-    // Each chunk of rays runs on its own unit; a ray's result does not depend on
-    // the rays before it, so the split (and the thread count) cannot change them.
-    constexpr size_t kChunk = 256;
-    const size_t chunks = (rays.size() + kChunk - 1) / kChunk;
-    std::vector<sim::UnitRunStats> per(chunks);
-    parallel_for(
-        chunks, threads_,
-        [&](size_t c) {
-          const size_t begin = c * kChunk;
-          const size_t n = std::min(kChunk, rays.size() - begin);
-          if (!sim::run_hls_rays(*setup.image, setup.weights, setup.frame, rays.data() + begin, n,
-                                 results.data() + begin, mem_, &per[c]))
-            throw Error("hls: the clocked unit did not finish its rays");
-          if (per[c].errors) throw Error("hls: the clocked unit raised an error flag");
-        },
-        1);
-    // Clocks of one unit running every chunk one after the other.
-    RunStats st;
-    st.clocked = true;
-    for (const auto& p : per) {
-      st.clocks += p.clocks;
-      st.fetches += p.requests;
-    }
-    st.hits = st.fetches;  // an ideal memory: every fetch is answered like a hit
-    return st;
-  }
-
- private:
-  int threads_;
-  sim::IdealMemory::Config mem_;
-};
+// Stats = 2: visited and empty, the counts a result record carries, so the
+// records are results.bin's (docs/formats.md).
+using BoardVuTwin = hls::VuFit<2>;
 
 // The clocked system model as a back end, of the card BackendOptions::card
 // names: the board (its VU's HLS twin, its cache device's clocks, the host
@@ -115,15 +71,21 @@ class HlsSystemBackend : public VuBackend {
 
 void register_hls_backends() {
   register_backend("hls", "the clocked HLS unit with an ideal memory (--memory-latency clocks a fetch)",
-                   [](const BackendOptions& o) -> std::unique_ptr<VuBackend> { return std::make_unique<HlsBackend>(o); });
+                   [](const BackendOptions& o) -> std::unique_ptr<VuBackend> {
+                     return sim::make_chunked_backend("hls", o, [](size_t) { return hls::Vu(); });
+                   });
+  register_backend("hls-fit",
+                   "the HLS twin of the board's 30 ns VU (k+3 clocks a raypoint) with an ideal memory "
+                   "(--memory-latency clocks a fetch)",
+                   [](const BackendOptions& o) -> std::unique_ptr<VuBackend> {
+                     return sim::make_chunked_backend("hls-fit", o, [](size_t) { return BoardVuTwin(); });
+                   });
   register_backend("hls-system",
                    "the clocked system model of a card (--card board|k1): 1-2 HLS units (--vus), Manhattan cache, PCI "
                    "line fills and, on the board, the host's rays and results on the bus; reports clocks",
                    [](const BackendOptions& o) -> std::unique_ptr<VuBackend> {
                      return std::make_unique<HlsSystemBackend>(o);
                    });
-  // The board's VU's twin: one registration for every HLS model.
-  register_hls_fit_backends();
 }
 
 }  // namespace rbcvr

@@ -1,7 +1,9 @@
 // The clocked HLS models behind the VuBackend door:
 //   "hls"         every ray through hls::Vu with an ideal memory (the unit alone,
 //                 BackendOptions::memory_latency clocks a fetch), rays spread
-//                 over host threads in chunks, one unit per chunk;
+//                 over host threads in chunks, one unit per chunk
+//                 (sim/chunked_backend.hpp);
+//   "hls-fit"     the same for hls::VuFit<2>, the twin of the board's VU;
 //   "hls-system"  the clocked system model (sim/system_model.hpp): 1 or 2
 //                 units, the Manhattan cache and PCI line fills, with clocks,
 //                 hits, misses and bus cycles in the returned RunStats.
@@ -10,16 +12,10 @@
 #include <cstdint>
 
 #include "host_sw/vu/vu_backend.hpp"
+#include "sim/chunked_backend.hpp"
 #include "sim/ideal_memory.hpp"
 
 namespace rbcvr::sim {
-
-struct UnitRunStats {
-  uint64_t clocks = 0;     // from the first frame-register write to the last result
-  uint64_t raypoints = 0;  // visited raypoints
-  uint64_t requests = 0;   // element fetches (squashed speculative ones included)
-  bool errors = false;     // a sticky error flag of the unit or a bad memory address
-};
 
 // Runs rays[0..n) through one hls::Vu (frame registers first, then each ray's
 // writes while the previous ray runs) with an ideal memory; results[i] gets

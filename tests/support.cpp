@@ -11,14 +11,15 @@
 #include <unistd.h>
 
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/golden_backend.hpp"
-#include "sim/hls_backend.hpp"
+#include "sim/all_backends.hpp"
 
 namespace rbcvr::test {
 
 // Every suite can name any back end: support is an OBJECT library, linked
-// whole into each suite, so this runs before main().
-static const bool backends_registered = (register_golden_backends(), register_hls_backends(), true);
+// whole into each suite, so this runs before main(). It is built without
+// the Verilated models; tests/rtl/rtl_support.cpp adds the RTL ones to the
+// suites that link them.
+static const bool backends_registered = (register_all_backends(), true);
 
 namespace {
 

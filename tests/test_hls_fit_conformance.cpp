@@ -10,7 +10,7 @@
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/vu/vu_backend.hpp"
-#include "sim/hls_fit_backend.hpp"
+#include "sim/hls_backend.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/support.hpp"
 
@@ -18,10 +18,7 @@ using namespace rbcvr;
 
 namespace {
 
-class HlsFitConformance : public ::testing::TestWithParam<std::tuple<std::string, int, bool>> {
- protected:
-  static void SetUpTestSuite() { register_hls_fit_backends(); }
-};
+class HlsFitConformance : public ::testing::TestWithParam<std::tuple<std::string, int, bool>> {};
 
 TEST_P(HlsFitConformance, BackendReproducesResults) {
   const auto& [frame, latency, strip_skips] = GetParam();
@@ -62,14 +59,12 @@ INSTANTIATE_TEST_SUITE_P(Frames, HlsFitConformance,
                          });
 
 TEST(HlsFitBackend, IsRegisteredWithASummary) {
-  register_hls_fit_backends();
   const auto names = backend_names();
   EXPECT_NE(std::find(names.begin(), names.end(), "hls-fit"), names.end());
   EXPECT_FALSE(backend_summary("hls-fit").empty());
 }
 
 TEST(HlsFitBackend, RefusesWhatEveryBackendRefuses) {
-  register_hls_fit_backends();
   const std::string dir = test::vectors_dir("surface");
   const TestVectors tv = read_vectors(dir);
   const RbcImage img = read_rbc(resolve_rbc_path(dir, tv));

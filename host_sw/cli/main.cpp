@@ -9,11 +9,7 @@
 #include "host_sw/cli/cosim_regress.hpp"
 #include "host_sw/common/error.hpp"
 #include "host_sw/scale/world.hpp"
-#include "host_sw/vu/golden_backend.hpp"
-#include "sim/hls_backend.hpp"
-#ifdef RBCVR_HAVE_RTL
-#include "sim/rtl/rtl_backend.hpp"
-#endif
+#include "sim/all_backends.hpp"
 
 namespace rbcvr::cli {
 std::vector<Command>& commands() {
@@ -32,11 +28,7 @@ std::string rank_prefix() {
 
 int main(int argc, char** argv) {
   using namespace rbcvr::cli;
-  rbcvr::register_golden_backends();
-  rbcvr::register_hls_backends();
-#ifdef RBCVR_HAVE_RTL
-  rbcvr::register_rtl_backends();
-#endif
+  rbcvr::register_all_backends();
   CLI::App app{"rbcvr: Knittel's RBC volume rendering accelerator, modelled from float reference to RTL"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rbcvr 0.1");

@@ -1,13 +1,11 @@
 #include "sim/rtl/rtl_backend.hpp"
 
-#include <algorithm>
 #include <memory>
 #include <string>
 
 #include "host_sw/common/error.hpp"
-#include "host_sw/common/parallel.hpp"
 #include "host_sw/vu/vu_backend.hpp"
-#include "sim/clock_loop.hpp"
+#include "sim/chunked_backend.hpp"
 #include "sim/rtl/rtl_system.hpp"
 #include "sim/rtl/rtl_vu.hpp"
 
@@ -62,55 +60,6 @@ class RtlSystemBackend : public VuBackend {
   const uint32_t* loaded_slots_ = nullptr;
 };
 
-// The RTL unit alone: every chunk of rays on its own RtlVu with an ideal
-// memory, as "hls" runs hls::Vu. A ray's result does not depend on the rays
-// before it, so neither the split nor the thread count can change them.
-class RtlVuBackend : public VuBackend {
- public:
-  explicit RtlVuBackend(const BackendOptions& o) : threads_(o.threads), seed_(o.seed) { mem_.latency = o.memory_latency; }
-  std::string name() const override { return "rtl-vu"; }
-  RunStats run(const FrameSetup& setup, const std::vector<RayParams>& rays, std::vector<RayResult>& results) override {
-    check_frame(setup);
-    check_rays(rays);
-    results.assign(rays.size(), RayResult{});
-    constexpr size_t kChunk = 256;
-    const size_t chunks = (rays.size() + kChunk - 1) / kChunk;
-    struct Chunk {
-      uint64_t clocks = 0, requests = 0;
-    };
-    std::vector<Chunk> per(chunks);
-    parallel_for(
-        chunks, threads_,
-        [&](size_t c) {
-          const size_t begin = c * kChunk;
-          const size_t n = std::min(kChunk, rays.size() - begin);
-          sim::RtlVu::Options vo;
-          vo.seed = seed_ ? seed_ + uint32_t(c) : 0;
-          sim::RtlVu vu(vo);
-          sim::IdealPorts ports(*setup.image, setup.frame.base, mem_);
-          const sim::LoopStats ls = sim::run_clocked(&vu, 1, ports, setup.weights, setup.frame, rays.data() + begin,
-                                                     n, results.data() + begin, sim::clock_limit(n, 8));
-          if (!ls.finished) throw Error("rtl-vu: the RTL unit did not finish its rays");
-          if (ls.errors || ports.bad_addresses() != 0) throw Error("rtl-vu: the RTL unit raised an error flag");
-          per[c] = {ls.clocks, ports.requests()};
-        },
-        1);
-    RunStats st;
-    st.clocked = true;
-    for (const Chunk& p : per) {
-      st.clocks += p.clocks;
-      st.fetches += p.requests;
-    }
-    st.hits = st.fetches;  // an ideal memory answers every fetch like a hit
-    return st;
-  }
-
- private:
-  int threads_;
-  uint32_t seed_;
-  sim::IdealMemory::Config mem_;
-};
-
 }  // namespace
 
 void register_rtl_backends() {
@@ -122,7 +71,13 @@ void register_rtl_backends() {
                    });
   register_backend("rtl-vu", "the Verilog VU alone under Verilator with an ideal memory (--memory-latency)",
                    [](const BackendOptions& o) -> std::unique_ptr<VuBackend> {
-                     return std::make_unique<RtlVuBackend>(o);
+                     // A seed gives every chunk's unit its own random power-up.
+                     const uint32_t seed = o.seed;
+                     return sim::make_chunked_backend("rtl-vu", o, [seed](size_t chunk) {
+                       sim::RtlVu::Options vo;
+                       vo.seed = seed ? seed + uint32_t(chunk) : 0;
+                       return sim::RtlVu(vo);
+                     });
                    });
 }
 

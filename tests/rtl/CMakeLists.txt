@@ -3,11 +3,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every back end, the RTL ones too, registered before main() (an OBJECT
+# library linked straight into each suite, so the linker keeps its static
+# initialiser).
+add_library(rbcvr_rtl_test_support OBJECT rtl_support.cpp)
+target_link_libraries(rbcvr_rtl_test_support PUBLIC rbcvr_test_support rbcvr_rtl)
+target_compile_definitions(rbcvr_rtl_test_support PRIVATE RBCVR_HAVE_RTL=1)
+rbcvr_warnings(rbcvr_rtl_test_support)
+
 file(GLOB RBCVR_RTL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_rtl_*.cpp)
 foreach(src ${RBCVR_RTL_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rbcvr_test_support rbcvr_rtl GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE rbcvr_test_support rbcvr_rtl_test_support rbcvr_rtl GTest::gtest_main)
   rbcvr_warnings(${name})
   add_dependencies(${name} rbcvr)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS rtl)
@@ -28,7 +36,7 @@ if(RBCVR_BUILD_BENCHMARKS)
   foreach(src ${RBCVR_RTL_BENCH_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE rbcvr_test_support rbcvr_rtl benchmark::benchmark_main)
+    target_link_libraries(${name} PRIVATE rbcvr_test_support rbcvr_rtl_test_support rbcvr_rtl benchmark::benchmark_main)
     rbcvr_warnings(${name})
   endforeach()
 endif()

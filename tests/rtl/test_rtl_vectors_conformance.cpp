@@ -11,7 +11,6 @@
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/vu/vu_backend.hpp"
-#include "sim/rtl/rtl_backend.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/support.hpp"
 
@@ -19,10 +18,7 @@ using namespace rbcvr;
 
 namespace {
 
-class RtlConformance : public ::testing::TestWithParam<std::tuple<std::string, std::string, bool>> {
- protected:
-  static void SetUpTestSuite() { register_rtl_backends(); }
-};
+class RtlConformance : public ::testing::TestWithParam<std::tuple<std::string, std::string, bool>> {};
 
 TEST_P(RtlConformance, BackendReproducesResults) {
   const auto& [frame, backend_name, strip_skips] = GetParam();
@@ -70,7 +66,6 @@ INSTANTIATE_TEST_SUITE_P(RtlBackends, RtlConformance,
                          });
 
 TEST(RtlConformance, BackendsAreRegisteredWithSummaries) {
-  register_rtl_backends();
   const auto names = backend_names();
   for (const char* n : {"rtl", "rtl-vu"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
@@ -79,7 +74,6 @@ TEST(RtlConformance, BackendsAreRegisteredWithSummaries) {
 }
 
 TEST(RtlConformance, TheRtlBackendRefusesWhatEveryBackendRefuses) {
-  register_rtl_backends();
   const std::string dir = test::vectors_dir("surface");
   const TestVectors tv = read_vectors(dir);
   const RbcImage img = read_rbc(resolve_rbc_path(dir, tv));
