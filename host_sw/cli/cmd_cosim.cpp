@@ -19,7 +19,6 @@
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/vu/vu_backend.hpp"
 #include "sim/rtl/lockstep.hpp"
-#include "sim/rtl/rtl_system.hpp"
 #include "tables/weight_table.hpp"
 
 namespace rbcvr::cli {
@@ -83,27 +82,27 @@ int run_cosim(const CosimArgs& a) {
     got = rep.results;
     if (!rep.match) throw Error("cosim --lockstep: the RTL VU and its HLS twin differ (" + rep.mismatch + ")");
   } else {
-    sim::RtlSystemOptions so;
-    so.card = sim::parse_rtl_card(a.card);
-    so.vus = a.vus;
-    so.seed = a.seed;
-    so.faults = a.faults;
-    so.hit_under_miss = a.hit_under_miss;
-    so.interrupts = !a.poll;
-    so.host_latency_timer = a.host_latency_timer;
-    so.trace_path = a.trace;
-    if (!a.quiet) {
-      so.progress_every = 1u << 22;
-      so.progress = [&](const sim::RtlProgress& p) {
-        std::fprintf(stderr, "cosim: %llu clocks, %zu of %zu rays back\n", static_cast<unsigned long long>(p.clocks),
-                     p.rays_done, p.rays_total);
+    BackendOptions bo;
+    bo.card = a.card;
+    bo.vus = a.vus;
+    bo.seed = a.seed;
+    bo.faults = a.faults;
+    bo.hit_under_miss = a.hit_under_miss;
+    bo.poll = a.poll;
+    bo.host_latency_timer = a.host_latency_timer;
+    bo.trace_path = a.trace;
+    if (!a.quiet)
+      bo.progress = [](uint64_t clocks, size_t done, size_t total) {
+        std::fprintf(stderr, "cosim: %llu clocks, %zu of %zu rays back\n", static_cast<unsigned long long>(clocks),
+                     done, total);
       };
-    }
-    sim::RtlSystem sys(so);
-    sys.load_volume(img);
-    const sim::RtlSystemStats st = sys.run_frame(setup.weights, tv.frame, tv.rays, got);
+    const RunStats st = make_backend("rtl", bo)->run(setup, tv.rays, got);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const sim::BusCycles& b = st.bus;
+    auto c = [&st](const char* name) { return static_cast<unsigned long long>(st.counter(name)); };
+    const uint64_t bus_total = st.counter("bus_fills") + st.counter("bus_ray_writes") +
+                               st.counter("bus_result_reads") + st.counter("bus_polls") + st.counter("bus_other") +
+                               st.counter("bus_idle");
+    auto share = [&](const char* name) { return pct(st.counter(name), bus_total); };
     const std::string host_lt =
         a.host_latency_timer ? ", latency timer " + std::to_string(a.host_latency_timer) : std::string();
     std::printf("rtl %s, %d VU%s%s, host %s%s: %zu rays, %llu raypoints\n", a.card.c_str(), a.vus,
@@ -116,22 +115,16 @@ int run_cosim(const CosimArgs& a) {
                 100.0 * st.hit_ratio());
     std::printf("bus cycles: line fills %llu (%.1f%%), ray writes %llu (%.1f%%), result reads %llu (%.1f%%), "
                 "status polls %llu (%.1f%%), config/other %llu (%.1f%%), idle %llu (%.1f%%)\n",
-                static_cast<unsigned long long>(b.fills), pct(b.fills, b.total()),
-                static_cast<unsigned long long>(b.ray_writes), pct(b.ray_writes, b.total()),
-                static_cast<unsigned long long>(b.result_reads), pct(b.result_reads, b.total()),
-                static_cast<unsigned long long>(b.polls), pct(b.polls, b.total()),
-                static_cast<unsigned long long>(b.other), pct(b.other, b.total()),
-                static_cast<unsigned long long>(b.idle), pct(b.idle, b.total()));
-    std::printf("line fills waiting for the bus %llu clocks; VU without a ray %llu", static_cast<unsigned long long>(st.fill_wait_clocks),
-                static_cast<unsigned long long>(st.vu_idle_clocks[0]));
-    if (a.vus > 1) std::printf(" and %llu", static_cast<unsigned long long>(st.vu_idle_clocks[1]));
+                c("bus_fills"), share("bus_fills"), c("bus_ray_writes"), share("bus_ray_writes"),
+                c("bus_result_reads"), share("bus_result_reads"), c("bus_polls"), share("bus_polls"),
+                c("bus_other"), share("bus_other"), c("bus_idle"), share("bus_idle"));
+    std::printf("line fills waiting for the bus %llu clocks; VU without a ray %llu", c("fill_wait_clocks"),
+                c("vu0_idle_clocks"));
+    if (a.vus > 1) std::printf(" and %llu", c("vu1_idle_clocks"));
     std::printf(" clocks\n");
     if (a.faults)
       std::printf("faults: host memory retries %llu, disconnects %llu, wait states %llu; GNT# removals %llu\n",
-                  static_cast<unsigned long long>(st.memory_retries),
-                  static_cast<unsigned long long>(st.memory_disconnects),
-                  static_cast<unsigned long long>(st.memory_wait_states),
-                  static_cast<unsigned long long>(st.gnt_removals));
+                  c("memory_retries"), c("memory_disconnects"), c("memory_wait_states"), c("gnt_removals"));
     // CPU seconds beside wall: on a shared machine the wall time is mostly
     // other people's work, the CPU time is this run's.
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;

@@ -4,9 +4,12 @@
 // cache hits and bus cycles. Back ends register themselves by name
 // (register_backend); the CLI and the tests pick them with make_backend().
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host_sw/formats/rbc_format.hpp"
@@ -23,7 +26,8 @@ struct FrameSetup {
 
 // How a back end is built. Each back end reads the fields that mean something
 // to it and ignores the rest (golden: threads; hls: threads, memory_latency;
-// the system models: vus, seed, trace_path).
+// the system models: vus, seed, trace_path, card; the RTL card: the bus and
+// host fields too).
 struct BackendOptions {
   int threads = 0;             // host worker threads, 0 = all cores (results never depend on it)
   int vus = 2;                 // Visualization Units of a system back end: 1 or 2
@@ -31,6 +35,13 @@ struct BackendOptions {
   std::string trace_path;      // waveform or trace file to write ("" = none)
   uint32_t seed = 0;           // randomised reset values and bus faults (0 = none)
   std::string card = "board";  // the rtl back end's Verilog card: "board" (docs/board.md) or "k1" (the study card)
+  // The RTL card's bus and host (sim/rtl/rtl_system.hpp RtlSystemOptions):
+  bool faults = false;         // random PCI wait states, disconnects, Retry, GNT# removal (seeded by seed)
+  bool poll = false;           // the host polls STATUS instead of waiting for the card's INTA#
+  int host_latency_timer = 0;  // the host CPU's PCI latency timer in clocks (0: 255, or 16 with faults)
+  bool hit_under_miss = false;  // the k1 card's cache controller serves hits during a fill
+  // Called now and then during a long run: clocks so far, rays back, rays in all.
+  std::function<void(uint64_t clocks, size_t rays_done, size_t rays_total)> progress;
 };
 
 // What a run cost, where the back end models it (clocked == false: only the
@@ -41,8 +52,17 @@ struct RunStats {
   uint64_t fetches = 0;        // element requests the units made
   uint64_t hits = 0, misses = 0;
   uint64_t bus_cycles = 0;     // PCI clocks the bus carried a transfer
+  uint64_t raypoints = 0;      // raypoints the units visited, where the back end counts them
+  // What else the model measures, by name, in the order it reports them (the
+  // RTL card: bus clocks by kind, fill waits, VU idle clocks, bus faults).
+  std::vector<std::pair<std::string, uint64_t>> counters;
   double ns() const { return double(clocks) * kPciClockNs; }
   double hit_ratio() const { return hits + misses ? double(hits) / double(hits + misses) : 0.0; }
+  uint64_t counter(const std::string& name) const {  // 0 when the model has no such counter
+    for (const auto& [n, v] : counters)
+      if (n == name) return v;
+    return 0;
+  }
 };
 
 class VuBackend {

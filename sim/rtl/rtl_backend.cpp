@@ -22,6 +22,14 @@ class RtlSystemBackend : public VuBackend {
     opt_.vus = o.vus;
     opt_.seed = o.seed;
     opt_.trace_path = o.trace_path;
+    opt_.faults = o.faults;
+    opt_.interrupts = !o.poll;
+    opt_.host_latency_timer = o.host_latency_timer;
+    opt_.hit_under_miss = o.hit_under_miss;
+    if (o.progress) {
+      opt_.progress_every = 1u << 22;
+      opt_.progress = [f = o.progress](const sim::RtlProgress& p) { f(p.clocks, p.rays_done, p.rays_total); };
+    }
   }
   std::string name() const override { return "rtl"; }
   RunStats run(const FrameSetup& setup, const std::vector<RayParams>& rays, std::vector<RayResult>& results) override {
@@ -50,6 +58,21 @@ class RtlSystemBackend : public VuBackend {
     st.hits = s.hits;
     st.misses = s.misses;
     st.bus_cycles = s.bus.busy();
+    st.raypoints = s.raypoints;
+    st.counters = {{"bus_fills", s.bus.fills},
+                   {"bus_ray_writes", s.bus.ray_writes},
+                   {"bus_result_reads", s.bus.result_reads},
+                   {"bus_polls", s.bus.polls},
+                   {"bus_other", s.bus.other},
+                   {"bus_idle", s.bus.idle},
+                   {"fill_wait_clocks", s.fill_wait_clocks},
+                   {"vu0_idle_clocks", s.vu_idle_clocks[0]},
+                   {"vu1_idle_clocks", s.vu_idle_clocks[1]},
+                   {"host_transactions", s.host_transactions},
+                   {"memory_retries", s.memory_retries},
+                   {"memory_disconnects", s.memory_disconnects},
+                   {"memory_wait_states", s.memory_wait_states},
+                   {"gnt_removals", s.gnt_removals}};
     return st;
   }
 
