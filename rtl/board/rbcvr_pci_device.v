@@ -19,8 +19,12 @@
 //
 // Every output is a register. VUS = 1: the board carries VU 0 only, and the
 // unit sees slot 1 as never free, idle and without a result (as rbcvr_top).
+// STREAM_RESULTS = 1: a result read runs at one data phase a clock, res_sel_o
+// two words ahead of the word on AD (0: a wait state after each word, as
+// configuration and register reads keep; docs/rtl_pci.md).
 module rbcvr_pci_device #(
   parameter integer VUS       = 2,
+  parameter integer STREAM_RESULTS = 1,
   parameter [15:0]  VENDOR_ID = 16'h5242,
   parameter [15:0]  DEVICE_ID = 16'h5643
 ) (
@@ -108,7 +112,8 @@ module rbcvr_pci_device #(
   rbcvr_pci_unit #(
     .VENDOR_ID (VENDOR_ID),
     .DEVICE_ID (DEVICE_ID),
-    .REG_INPUTS(1)
+    .REG_INPUTS(1),
+    .STREAM_RESULTS(STREAM_RESULTS)
   ) u_unit (
     .clk_i             (clk_i),
     .rst_ni            (rst_ni),

@@ -31,7 +31,7 @@
 // control region's CONTROL and MDRP writes go out the same way with
 // cwr_valid_o (the cache device keeps its own copy); ld_oe_o comes with
 // either. The result words are not read here (rbcvr_pci_target asks for
-// them with res_rd).
+// them with res_rd and the select).
 //
 // REG_INPUTS = 1 (the board device): the status inputs pass an input
 // flip-flop first, and the writes reach this module a clock after their data
@@ -85,7 +85,6 @@ module rbcvr_pci_regs #(
   input  wire [1:0]  vu_shadow_free_i,
   input  wire [1:0]  vu_idle_i,
   input  wire [1:0]  vu_res_valid_i,
-  output wire [2:0]  vu_res_sel_o,
   output wire [1:0]  vu_res_pop_o,
   // Cache controller.
   output wire [20:0] mdrp_o,
@@ -374,7 +373,6 @@ module rbcvr_pci_regs #(
   assign ld_oe_o = ld_oe_q;
   assign vu_wr_addr_o = wa_q;
   assign vu_wr_data_o = wd_q;
-  assign vu_res_sel_o = ptr_i[2:0];
   assign vu_res_pop_o = pop_q;
   assign mdrp_o = mdrp_q;
   assign cache_invalidate_o = inval_q;

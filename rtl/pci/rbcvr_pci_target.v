@@ -13,6 +13,16 @@
 // come (rdv_q), which costs a wait state after each read phase that completes
 // without one. Result words come from a VU over LD, asked for with res_rd_o.
 //
+// STREAM_RESULTS = 1 (with REG_INPUTS = 1): a result read streams at one data
+// phase a clock. The select sel_o runs ahead of ptr_o by rdv_q (sel_o = ptr_o
+// + 1 while the word on LD is the one at ptr_o), so the word after the one
+// presented is on LD when its phase comes: two words ahead of the one on AD.
+// A master wait state leaves that word unused; the select then steps back to
+// ptr_o (the VU drives it again a clock later) instead of keeping it in a
+// buffer, so a word is never lost or taken twice, and the phase after a
+// master wait state may wait a clock for its word. Configuration and
+// register reads keep their wait state after each phase.
+//
 // Clock by clock (A = address phase):
 //   A     FRAME# asserted, address and command on the bus
 //   A+1   address latched at the edge ending A; nothing driven (turnaround)
@@ -26,7 +36,8 @@
 // before its registers, however the rest of the device maps (docs/rtl_pci.md).
 (* keep_hierarchy *)
 module rbcvr_pci_target #(
-  parameter integer REG_INPUTS = 0
+  parameter integer REG_INPUTS = 0,
+  parameter integer STREAM_RESULTS = 0
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -62,7 +73,8 @@ module rbcvr_pci_target #(
   input  wire        retry_i,       // the first phase is retried (REG_INPUTS: asked at the claim)
   input  wire        wait_i,
   input  wire        res_i,         // ptr_o is in a result window
-  output wire [1:0]  res_rd_o,      // VU u drives the result word at ptr_o in the next clock
+  output wire [1:0]  res_rd_o,      // VU u drives the result word at sel_o in the next clock
+  output wire [2:0]  sel_o,         // the result word asked for: ptr_o[2:0], or (STREAM_RESULTS) ahead
   // Completed data phases (combinational: the edge ending this clock takes them).
   output wire        wr_o,
   output wire [9:0]  wr_addr_o,
@@ -84,8 +96,13 @@ module rbcvr_pci_target #(
   reg [1:0]  res_rd_q;
   reg        rdv_q;                      // rd_data_i is the data at ptr_o
   reg        retry_q, last_q;            // REG_INPUTS: retry_i at the claim, last_i kept
+  // STREAM_RESULTS: the result word asked for (ptr_q + rdv_q), whether this
+  // transaction is a result read, and res_rd_q != 0.
+  reg  [2:0] sel_q;
+  reg        strm_q, res_any_q;
 
   localparam [1:0] RES_REGIONS = 2'b11;  // word address bits 9:8: regions 6, 7 (results)
+  localparam integer Stream = (STREAM_RESULTS != 0 && REG_INPUTS != 0) ? 1 : 0;
 
   wire hit_mem = mem_en_i && dec_mem_i && !master_own_i;
   wire claim = s_idle_q && dec_addr_phase_i && (dec_cfg_i || hit_mem);
@@ -96,6 +113,8 @@ module rbcvr_pci_target #(
                          {2{hit_mem && !dec_write_i && dec_ad_i[11:10] == RES_REGIONS}};
   wire [1:0] res_cont = {addr_q[7], !addr_q[7]} &
                         {2{!cfg_q && !write_q && addr_q[9:8] == RES_REGIONS}};
+  wire [1:0] res_rd_d = ((claim ? res_claim : 2'b00) | ((s_dec_q || s_data_q) ? res_cont : 2'b00)) &
+                        {2{ld_ok}};
   // Data for the next phase: with REG_INPUTS = 0 it is always there.
   wire rd_valid = REG_INPUTS == 0 || rdv_q;
   wire can_present = write_q ? !wait_i : rd_valid;
@@ -125,6 +144,19 @@ module rbcvr_pci_target #(
   // The data at ptr_o arrives a clock after ptr_o (and a result word only if
   // res_rd asked for it).
   wire rdv_keep = !res_i || cfg_q || res_rd_q != 2'b00;
+  // rdv_q's next value is rdv_mv if the pointer moves (or the target is
+  // idle), else rdv_st. Without streaming the word at ptr_o is there a clock
+  // after ptr_o settles. Streaming a result read (strm_q), the word on LD is
+  // the one at sel_q = ptr_q + rdv_q: with rdv_q it is presented if the
+  // pointer moves (and sel_q's next word is then at the new ptr_q), and
+  // without it the word at ptr_q comes next clock; res_rd must have asked.
+  wire strm_on = Stream != 0 && strm_q && !s_idle_q;
+  wire rdv_mv = strm_on && rdv_q && res_any_q;
+  wire rdv_st = Stream != 0 ? (!strm_q || res_any_q) && !(strm_on && rdv_q) : rdv_keep;
+  // The select's next value, ptr_q's next value + rdv_q's: sel_mv if the
+  // pointer moves (from the decode while idle), else sel_st.
+  wire [2:0] sel_mv = s_idle_q ? dec_ad_i[4:2] : ptr_q[2:0] + 3'd1 + {2'b00, rdv_mv};
+  wire [2:0] sel_st = ptr_q[2:0] + {2'b00, rdv_st};
   wire cp_idle, pf_wait, pf_next, ptr_mv, rdv_d;
   rbcvr_pci_target_early u_early (
     .s_idle_i  (s_idle_q),
@@ -147,10 +179,25 @@ module rbcvr_pci_target #(
     .cp_idle_i (cp_idle),
     .pf_wait_i (pf_wait),
     .pf_next_i (pf_next),
-    .rdv_keep_i(rdv_keep),
+    .rdv_mv_i  (rdv_mv),
+    .rdv_st_i  (rdv_st),
     .ptr_mv_o  (ptr_mv),
     .rdv_d_o   (rdv_d)
   );
+  // The select's last stage: one LUT after the late stage's ptr_mv.
+  wire [2:0] sel_d;
+  generate
+    if (Stream != 0) begin : g_sel
+      rbcvr_pci_target_sel u_sel (
+        .ptr_mv_i(ptr_mv),
+        .sel_mv_i(sel_mv),
+        .sel_st_i(sel_st),
+        .sel_d_o (sel_d)
+      );
+    end else begin : g_no_sel
+      assign sel_d = ptr_mv ? sel_mv : sel_st;  // unused: sel_o is ptr_o[2:0]
+    end
+  endgenerate
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -174,6 +221,9 @@ module rbcvr_pci_target #(
       rdv_q <= 1'b0;
       retry_q <= 1'b0;
       last_q <= 1'b0;
+      sel_q <= 3'd0;
+      strm_q <= 1'b0;
+      res_any_q <= 1'b0;
     end else begin
       s_idle_q <= (s_idle_q && !claim) || s_turn_q;
       s_dec_q <= claim;
@@ -200,8 +250,11 @@ module rbcvr_pci_target #(
       // A wait state: no data for the phase yet (or the port is busy).
       first_q <= !can_present && (pres_first || next_phase);
       // Held through the final phase; the VU may drive LD in the turnaround.
-      res_rd_q <= ((claim ? res_claim : 2'b00) | ((s_dec_q || s_data_q) ? res_cont : 2'b00)) & {2{ld_ok}};
-      rdv_q <= rdv_d;  // !ptr_mv && rdv_keep
+      res_rd_q <= res_rd_d;
+      res_any_q <= res_rd_d != 2'b00;
+      if (s_idle_q) strm_q <= !dec_cfg_i && !dec_write_i && dec_ad_i[11:10] == RES_REGIONS;
+      sel_q <= sel_d;
+      rdv_q <= rdv_d;  // ptr_mv ? rdv_mv : rdv_st
       retry_q <= retry_i;
       if (ptr_mv) last_q <= s_idle_q ? chk_last_i : last_next_i;
     end
@@ -223,4 +276,5 @@ module rbcvr_pci_target #(
   assign rd_o = xfer && !write_q;
   assign rd_addr_o = addr_q;
   assign res_rd_o = res_rd_q;
+  assign sel_o = Stream != 0 ? sel_q : ptr_q[2:0];
 endmodule

@@ -1,6 +1,7 @@
 // The target's pointer enable and rdv_q's next value, the last stage before
 // ptr_q, last_q, the result select and rdv_q: IRDY# and FRAME# choose
-// between two terms of registers only (rbcvr_pci_target_early).
+// between two terms of registers only (rbcvr_pci_target_early); rdv_q's
+// next value is one of two terms of registers, chosen by the enable.
 //
 // IRDY# and FRAME# come from the pins about one LUT level later than the
 // flip-flops, and both values see them (a phase that completes with FRAME#
@@ -18,11 +19,12 @@ module rbcvr_pci_target_late (
   input  wire cp_idle_i,   // s_idle || can_present
   input  wire pf_wait_i,   // s_idle || pres_first
   input  wire pf_next_i,   // s_idle || pres_first || trdy_q && !stop_q
-  input  wire rdv_keep_i,  // the data at ptr_o is there next clock if ptr_o stays
+  input  wire rdv_mv_i,    // the data at ptr_o is there next clock if the pointer moves
+  input  wire rdv_st_i,    // ... if it stays
   output wire ptr_mv_o,    // s_idle || present
   output wire rdv_d_o
 );
   wire next = !irdy_n_i && !frame_n_i;
   assign ptr_mv_o = cp_idle_i && (next ? pf_next_i : pf_wait_i);
-  assign rdv_d_o = !ptr_mv_o && rdv_keep_i;
+  assign rdv_d_o = ptr_mv_o ? rdv_mv_i : rdv_st_i;
 endmodule

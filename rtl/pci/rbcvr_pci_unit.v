@@ -25,12 +25,17 @@
 //      DEVSEL#); res_word_i is the local data bus LD, on which the VU drives
 //      the word a clock after vu_res_rd_o / vu_res_sel_o (wait states, never
 //      a wrong word); fill_data_o comes a clock after fill_valid_o.
+// STREAM_RESULTS = 1 (with REG_INPUTS = 1 only): a result read streams at one
+// word a clock, vu_res_sel_o running ahead of the data phase
+// (rbcvr_pci_target); configuration and register reads keep their wait
+// states.
 // Reactions to TRDY#, STOP#, DEVSEL#, GNT#, FRAME# and IRDY# within a data
 // phase stay on the pins in both.
 module rbcvr_pci_unit #(
   parameter [15:0] VENDOR_ID = 16'h5242,
   parameter [15:0] DEVICE_ID = 16'h5643,
-  parameter integer REG_INPUTS = 0
+  parameter integer REG_INPUTS = 0,
+  parameter integer STREAM_RESULTS = 0
 ) (
   input  wire        clk_i,               // PCI CLK
   input  wire        rst_ni,              // RST#
@@ -84,7 +89,7 @@ module rbcvr_pci_unit #(
   // Results: each VU's result register, read as eight 32-bit words.
   input  wire [1:0]  vu_res_valid_i,
   output wire [1:0]  vu_res_rd_o,         // VU u's word at vu_res_sel_o is wanted on res_word_i
-  output wire [2:0]  vu_res_sel_o,        // word index 0..7
+  output wire [2:0]  vu_res_sel_o,        // word index 0..7 (a register)
   input  wire [31:0] res_word_i,          // the same clock (REG_INPUTS 0) or the next (1)
   output wire [1:0]  vu_res_pop_o,        // pulse: the host has read the result
   // Cache controller control and status.
@@ -187,7 +192,8 @@ module rbcvr_pci_unit #(
                           (RegIn != 0 ? (t_cfg ? rd_cfg_q : rd_regs_q) : local_rd);
 
   rbcvr_pci_target #(
-    .REG_INPUTS(RegIn)
+    .REG_INPUTS    (RegIn),
+    .STREAM_RESULTS(STREAM_RESULTS != 0 ? 1 : 0)
   ) u_target (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
@@ -222,6 +228,7 @@ module rbcvr_pci_unit #(
     .wait_i      (!t_cfg & regs_wait),
     .res_i       (regs_res),
     .res_rd_o    (vu_res_rd_o),
+    .sel_o       (vu_res_sel_o),
     .wr_o        (t_wr),
     .wr_addr_o   (t_wr_addr),
     .wr_data_o   (t_wr_data),
@@ -376,7 +383,6 @@ module rbcvr_pci_unit #(
     .vu_shadow_free_i  (vu_shadow_free_i),
     .vu_idle_i         (vu_idle_i),
     .vu_res_valid_i    (vu_res_valid_i),
-    .vu_res_sel_o      (vu_res_sel_o),
     .vu_res_pop_o      (vu_res_pop_o),
     .mdrp_o            (mdrp_o),
     .cache_invalidate_o(cache_invalidate_o)

@@ -445,7 +445,7 @@ TEST(RtlPciDevice, ResultReadsTakeTheWordFromLdAClockAfterResRd) {
   EXPECT_EQ(b.vu.pops[0], 1u);
   EXPECT_EQ(b.vu.pops[1], 2u);
   EXPECT_EQ(b.vu.bad_pops, 0u);
-  EXPECT_GT(b.target_waits, 0u) << "the LD latency costs wait states";
+  EXPECT_GT(b.target_waits, 0u) << "the LD latency costs wait states before the first word";
   // A partial burst from word 5 pops; one that ends on word 6 does not.
   b.vu.results[0].push_back(sample_result(4));
   b.vu.results[0].push_back(sample_result(5));
@@ -546,10 +546,119 @@ TEST(RtlPciDevice, FillWordsComeOnCdAClockAfterFillValid) {
   }
 }
 
+// A result burst streams (STREAM_RESULTS, the board's default): with no
+// master wait states the card asserts TRDY# in consecutive clocks, the first
+// at A+4 (three clocks after the address: slow DEVSEL# and LD's clock), so
+// eight words take eight TRDY# clocks and no target wait state after the
+// first phase. STATUS and configuration reads keep a wait state a phase.
+TEST(RtlPciDevice, AResultBurstReadsAWordAClock) {
+  DeviceBench b(default_options(41));
+  b.enumerate();
+  b.vu.results[1].push_back(sample_result(41));
+  b.vu.results[1].push_back(sample_result(42));
+  b.run(4);
+  uint64_t a = 0, first = 0, last = 0, trdy = 0, waits_after_first = 0;
+  bool in = false;
+  b.observe = [&](const Signals& s, const sim::PciDeviceOut&) {
+    if (!s.frame_n && !in && s.irdy_n) {
+      in = true;
+      a = b.clock;
+      first = last = trdy = waits_after_first = 0;
+    }
+    if (!in) return;
+    const bool card = s.driver[kDevsel] == b.card_id && !s.devsel_n;
+    if (card && !s.trdy_n && !s.irdy_n) {
+      if (trdy == 0) first = b.clock - a;
+      last = b.clock - a;
+      ++trdy;
+    } else if (card && trdy > 0 && !s.irdy_n && s.stop_n) {
+      ++waits_after_first;
+    }
+    if (s.frame_n && s.irdy_n && trdy > 0) in = false;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const size_t id = mem_read(b, card::offset(card::kResult1), 8);
+    b.wait(id);
+    ASSERT_EQ(b.cpu.txn(id).status, HostCpu::Status::kOk);
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(b.cpu.txn(id).data[size_t(i)], sample_result(uint32_t(41 + k))[size_t(i)]);
+    EXPECT_EQ(b.cpu.txn(id).bus_transactions, 1);
+    EXPECT_EQ(trdy, 8u) << "eight data phases";
+    EXPECT_EQ(first, 4u) << "the first TRDY# at A+4";
+    EXPECT_EQ(last, 11u) << "the eighth at A+11: one word a clock";
+    EXPECT_EQ(waits_after_first, 0u);
+    EXPECT_EQ(b.cpu.txn(id).bus_clocks, 13u) << "address, three clocks, eight words, turnaround";
+    b.run(4);
+  }
+  EXPECT_EQ(b.vu.pops[1], 2u);
+  // A register read burst (ID, STATUS, the CONTROL word) keeps the wait state
+  // after each phase: its data comes from a register of last clock's address.
+  const size_t r = mem_read(b, card::offset(card::kControl, card::kWordId), 3);
+  b.wait(r);
+  EXPECT_EQ(b.cpu.txn(r).data[0], card::kIdWord);
+  EXPECT_EQ(trdy, 3u);
+  EXPECT_EQ(last - first, 4u) << "two clocks a register word";
+  EXPECT_EQ(b.vu.ld_faults, 0u);
+  EXPECT_MONITOR_CLEAN(b);
+}
+
+// Master wait states in a streamed result burst: the word LD brought for a
+// phase the host did not take is asked for again, never kept twice nor
+// skipped. Every burst of every start and length, with and without random
+// IRDY# wait states of one to four clocks, returns the same words, and
+// pops exactly the bursts that complete word 7.
+TEST(RtlPciDevice, ResultBurstsWithMasterWaitStatesReturnTheSameWords) {
+  std::vector<std::vector<uint32_t>> got[2];
+  uint64_t waits[2] = {0, 0};
+  for (int w = 0; w < 2; ++w) {
+    for (uint32_t seed : {51u, 52u, 53u}) {
+      Options o = default_options(seed);
+      o.cpu.irdy_wait_percent = w == 0 ? 0 : 35;
+      o.cpu.max_irdy_wait = 4;
+      DeviceBench b(o);
+      b.enumerate();
+      uint64_t master_waits = 0;
+      b.observe = [&](const Signals& s, const sim::PciDeviceOut&) {
+        if (s.driver[kDevsel] == b.card_id && !s.devsel_n && s.irdy_n && !s.frame_n) ++master_waits;
+      };
+      uint32_t k = 0;
+      const int u = int(seed % 2);
+      b.vu.results[u].push_back(sample_result(seed * 100 + k));
+      uint64_t pops = 0;
+      for (int start = 0; start < 8; ++start) {
+        for (int len = 1; start + len <= 8; ++len) {
+          const size_t id = mem_read(b, card::offset(card::result(u), uint32_t(start)), size_t(len));
+          b.wait(id);
+          const auto& t = b.cpu.txn(id);
+          ASSERT_EQ(t.status, HostCpu::Status::kOk);
+          got[w].push_back(t.data);
+          const auto want = sample_result(seed * 100 + k);
+          for (int i = 0; i < len; ++i)
+            EXPECT_EQ(t.data[size_t(i)], want[size_t(start + i)])
+                << "seed " << seed << " words " << start << ".." << start + len - 1 << " word " << start + i;
+          b.run(4);
+          if (start + len == 8) {
+            ++pops;
+            b.vu.results[u].push_back(sample_result(seed * 100 + ++k));
+            b.run(2);
+          }
+          EXPECT_EQ(b.vu.pops[u], pops) << "seed " << seed << " words " << start << ".." << start + len - 1;
+        }
+      }
+      EXPECT_EQ(b.vu.bad_pops, 0u);
+      EXPECT_EQ(b.vu.ld_faults, 0u);
+      EXPECT_MONITOR_CLEAN(b);
+      waits[w] += master_waits;
+    }
+  }
+  EXPECT_EQ(waits[0], 0u);
+  EXPECT_GT(waits[1], 50u) << "the host did insert wait states";
+  EXPECT_EQ(got[0], got[1]) << "the same words with and without master wait states";
+}
+
 // The bus clocks a ray costs the host on the board (as RtlPciTarget.
 // BusClocksPerRay measures the k+1 card's unit): slow DEVSEL# adds a clock
 // before the first data phase of every burst, and the result read's words
-// come one every two clocks, the first at A+4.
+// stream one a clock from A+4 (STREAM_RESULTS).
 TEST(RtlPciDevice, BusClocksPerRay) {
   DeviceBench b(default_options(9));
   b.enumerate();
@@ -568,8 +677,8 @@ TEST(RtlPciDevice, BusClocksPerRay) {
                 card::ray_words(rmax));
     // Write: address, two clocks to DEVSEL# and TRDY#, the data phases, the
     // turnaround; read: address, three clocks to the first TRDY#, the seven
-    // words two clocks apart, the turnaround.
-    EXPECT_EQ(per_ray, double((card::ray_words(rmax) + 4) + (1 + 3 + 13 + 1)));
+    // words one a clock, the turnaround.
+    EXPECT_EQ(per_ray, double((card::ray_words(rmax) + 4) + (1 + 3 + 7 + 1)));
   }
   EXPECT_EQ(b.vu.ld_faults, 0u);
   EXPECT_MONITOR_CLEAN(b);
