@@ -96,10 +96,10 @@ module rbcvr_pci_target #(
   reg [1:0]  res_rd_q;
   reg        rdv_q;                      // rd_data_i is the data at ptr_o
   reg        retry_q, last_q;            // REG_INPUTS: retry_i at the claim, last_i kept
-  // STREAM_RESULTS: the result word asked for (ptr_q + rdv_q), whether this
-  // transaction is a result read, and res_rd_q != 0.
+  // STREAM_RESULTS: the result word asked for (ptr_q + rdv_q in a result
+  // read), and whether this transaction is a result read.
   reg  [2:0] sel_q;
-  reg        strm_q, res_any_q;
+  reg        strm_q;
 
   localparam [1:0] RES_REGIONS = 2'b11;  // word address bits 9:8: regions 6, 7 (results)
   localparam integer Stream = (STREAM_RESULTS != 0 && REG_INPUTS != 0) ? 1 : 0;
@@ -147,16 +147,20 @@ module rbcvr_pci_target #(
   // rdv_q's next value is rdv_mv if the pointer moves (or the target is
   // idle), else rdv_st. Without streaming the word at ptr_o is there a clock
   // after ptr_o settles. Streaming a result read (strm_q), the word on LD is
-  // the one at sel_q = ptr_q + rdv_q: with rdv_q it is presented if the
-  // pointer moves (and sel_q's next word is then at the new ptr_q), and
-  // without it the word at ptr_q comes next clock; res_rd must have asked.
+  // the one at sel_q, and sel_q = ptr_q + rdv_q: the pointer moves only with
+  // rdv_q (the word is presented), and sel_q's word, the next one, is then
+  // there; if it stays, the word at ptr_q comes next clock unless it was
+  // there already (a master wait state: sel_q steps back to ptr_q). Either
+  // way res_rd must have asked for it.
+  wire res_any = res_rd_q != 2'b00;
   wire strm_on = Stream != 0 && strm_q && !s_idle_q;
-  wire rdv_mv = strm_on && rdv_q && res_any_q;
-  wire rdv_st = Stream != 0 ? (!strm_q || res_any_q) && !(strm_on && rdv_q) : rdv_keep;
-  // The select's next value, ptr_q's next value + rdv_q's: sel_mv if the
-  // pointer moves (from the decode while idle), else sel_st.
-  wire [2:0] sel_mv = s_idle_q ? dec_ad_i[4:2] : ptr_q[2:0] + 3'd1 + {2'b00, rdv_mv};
-  wire [2:0] sel_st = ptr_q[2:0] + {2'b00, rdv_st};
+  wire rdv_mv = strm_on && res_any;
+  wire rdv_st = Stream != 0 ? (!strm_q || res_any) && !(strm_on && rdv_q) : rdv_keep;
+  // The select's next value, ptr_q's next value + rdv_q's (from sel_q =
+  // ptr_q + rdv_q): sel_mv if the pointer moves (the decode while idle),
+  // else sel_st. Outside result reads it is not used.
+  wire [2:0] sel_mv = s_idle_q ? dec_ad_i[4:2] : sel_q + {2'b00, res_any};
+  wire [2:0] sel_st = rdv_q ? sel_q - 3'd1 : sel_q + {2'b00, res_any};
   wire cp_idle, pf_wait, pf_next, ptr_mv, rdv_d;
   rbcvr_pci_target_early u_early (
     .s_idle_i  (s_idle_q),
@@ -223,7 +227,6 @@ module rbcvr_pci_target #(
       last_q <= 1'b0;
       sel_q <= 3'd0;
       strm_q <= 1'b0;
-      res_any_q <= 1'b0;
     end else begin
       s_idle_q <= (s_idle_q && !claim) || s_turn_q;
       s_dec_q <= claim;
@@ -251,7 +254,6 @@ module rbcvr_pci_target #(
       first_q <= !can_present && (pres_first || next_phase);
       // Held through the final phase; the VU may drive LD in the turnaround.
       res_rd_q <= res_rd_d;
-      res_any_q <= res_rd_d != 2'b00;
       if (s_idle_q) strm_q <= !dec_cfg_i && !dec_write_i && dec_ad_i[11:10] == RES_REGIONS;
       sel_q <= sel_d;
       rdv_q <= rdv_d;  // ptr_mv ? rdv_mv : rdv_st
