@@ -156,9 +156,10 @@ module rbcvr_pci_target #(
   wire strm_on = Stream != 0 && strm_q && !s_idle_q;
   wire rdv_mv = strm_on && res_any;
   wire rdv_st = Stream != 0 ? (!strm_q || res_any) && !(strm_on && rdv_q) : rdv_keep;
-  // The select's next value, ptr_q's next value + rdv_q's (from sel_q =
-  // ptr_q + rdv_q): sel_mv if the pointer moves (the decode while idle),
-  // else sel_st. Outside result reads it is not used.
+  // The select's next value, the next ptr_q plus the next rdv_q, counted
+  // from sel_q = ptr_q + rdv_q: sel_mv if the pointer moves (the decode while
+  // idle), else sel_st (back by one after a word that was there and was not
+  // taken). Outside result reads it is not used.
   wire [2:0] sel_mv = s_idle_q ? dec_ad_i[4:2] : sel_q + {2'b00, res_any};
   wire [2:0] sel_st = rdv_q ? sel_q - 3'd1 : sel_q + {2'b00, res_any};
   wire cp_idle, pf_wait, pf_next, ptr_mv, rdv_d;
