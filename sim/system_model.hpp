@@ -65,7 +65,7 @@ struct HostBus {
 inline constexpr int kBoardHitClocks = 6;
 inline constexpr int kBoardFillExtra = 5;
 inline constexpr int kBoardRayOverhead = 4;
-inline constexpr int kBoardResultClocks = 29;
+inline constexpr int kBoardResultClocks = 22;
 inline constexpr int kBoardFillHold = 13;
 inline constexpr int kBoardHitBusy = 4;
 // The board's hit-under-miss controller (rtl/cache/rbcvr_board_cache_ctrl.v,
