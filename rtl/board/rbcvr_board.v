@@ -25,9 +25,20 @@
 // (rtl/study), each verilated or synthesized on its own (sim/rtl/*.cmake,
 // scripts/area), so a lint of the whole tree without --top-module sees them
 // all. scripts/lint_rtl.sh lints each top on its own.
+// The cache device's fill queue and 16-bit tags (docs/rtl_cache.md, "Fill
+// queue"): off unless RBCVR_CACHE_FILL_QUEUE / RBCVR_CACHE_SHORT_TAG are
+// defined to 1 (board models built to measure them, sim/rtl/board.cmake).
+`ifndef RBCVR_CACHE_FILL_QUEUE
+`define RBCVR_CACHE_FILL_QUEUE 0
+`endif
+`ifndef RBCVR_CACHE_SHORT_TAG
+`define RBCVR_CACHE_SHORT_TAG 0
+`endif
 /* verilator lint_off MULTITOP */
 module rbcvr_board #(
-  parameter integer VUS = 2
+  parameter integer VUS = 2,
+  parameter integer CACHE_FILL_QUEUE = `RBCVR_CACHE_FILL_QUEUE,
+  parameter integer CACHE_SHORT_TAG  = `RBCVR_CACHE_SHORT_TAG
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -181,7 +192,10 @@ module rbcvr_board #(
   );
 
   // ---- Cache device ------------------------------------------------------------
-  rbcvr_cache_device u_cache (
+  rbcvr_cache_device #(
+    .ShortTag (CACHE_SHORT_TAG),
+    .FillQueue(CACHE_FILL_QUEUE)
+  ) u_cache (
     .clk_i         (clk_i),
     .rst_ni        (rst_ni),
     .ld_i          (ld),

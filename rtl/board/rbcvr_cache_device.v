@@ -22,7 +22,8 @@
 //   a lookup decided in the previous clock, whether it hit, and its block.
 module rbcvr_cache_device #(
   parameter integer ShortTag     = 0,  // rbcvr_board_cache_ctrl's: 16-bit tags
-  parameter integer HitUnderMiss = 1   // ... its hits under a fill (0: one request at a time)
+  parameter integer HitUnderMiss = 1,  // ... its hits under a fill (0: one request at a time)
+  parameter integer FillQueue    = 0   // ... a second miss's fill queued behind the fill out
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -129,7 +130,8 @@ module rbcvr_cache_device #(
 
   rbcvr_board_cache_ctrl #(
     .ShortTag    (ShortTag),
-    .HitUnderMiss(HitUnderMiss)
+    .HitUnderMiss(HitUnderMiss),
+    .FillQueue   (FillQueue)
   ) u_ctrl (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),

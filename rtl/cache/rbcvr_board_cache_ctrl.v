@@ -51,6 +51,20 @@
 //     taken meanwhile.
 // A hit with no fill out takes the same 4 clocks either way.
 //
+// Fill queue (FillQueue = 1, with HitUnderMiss). A second slot, the queue
+// slot (its D, word and VU), takes a miss decided while the fill slot is
+// busy, at a D other than the fill slot's: its tag is written at once, its
+// line address goes onto fill_addr_o (the PCI master has taken the first
+// fill's address when it started), and fill_req_o stays high through the
+// first fill's fill_done_i, so the master starts the second fill in the clock
+// it is idle again. Lookups at either slot's D, and misses while both slots
+// are busy, are not decided; a deferred request is looked up again while the
+// queue slot is free (no clear pending), until it is decided. The first
+// fill's answer, parity-error window and clear stay the fill slot's, and the
+// queued fill's words go to the queue slot's line meanwhile; when the fill
+// slot is free the queue slot moves into it (with its fill's end, error and
+// clear if they came first).
+//
 // A fill that ends in fill_err_i answers the requester with sram_oe low:
 // nobody drives CD, which the board pulls to 0, an empty element with skip
 // code 0 (the k+1 card's rbcvr_cache_ctrl answers the same element 0), and
@@ -80,7 +94,8 @@
 // after a take the other VU has priority, so neither starves.
 module rbcvr_board_cache_ctrl #(
   parameter integer ShortTag     = 0,  // 1: 16-bit tags, a sweep on every MDRP write
-  parameter integer HitUnderMiss = 1   // 1: the other VU's hits are answered while a fill is out
+  parameter integer HitUnderMiss = 1,  // 1: the other VU's hits are answered while a fill is out
+  parameter integer FillQueue    = 0   // 1 (with HitUnderMiss): a second miss queued behind the fill out
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -134,6 +149,7 @@ module rbcvr_board_cache_ctrl #(
   localparam [IdxW-1:0] LastLine = 9'd383;
   localparam integer SramPadW = SramAw - IdxW - SubW;
   localparam         Hum = HitUnderMiss != 0;
+  localparam         Fq  = Hum && FillQueue != 0;
 
   // ---- Arbitration and capture ---------------------------------------------
   reg  [1:0]        ready_q, ready_d;
@@ -302,7 +318,8 @@ module rbcvr_board_cache_ctrl #(
   reg              hp_q, hp_d;         // its hit waits for CD (a fill word is on it)
   reg              dq_q, dq_d;         // it is deferred: replayed when the fill slot frees
   reg              mwr_q, mwr_d;       // the miss's tag write, a clock after the lookup
-  reg              f_q, f_d;           // the fill is out
+  reg              f_q, f_d;           // a fill is out: fill_req_o
+  reg              af_q, af_d;         // ... and it is the fill slot's (FillQueue; else f_q)
   reg              ans_q, ans_d;       // the fill has ended: answer from the SRAM
   reg              aerr_q, aerr_d;     // ... with nothing on CD (the fill failed)
   reg              tail_q, tail_d;     // the clock after the fill's answer (its last parity error)
@@ -311,6 +328,16 @@ module rbcvr_board_cache_ctrl #(
   reg  [IdxW-1:0]  fline_q;           // the fill slot: the line's D
   reg  [SubW-1:0]  fsub_q;             // ... the element's word in it
   reg              fvu_q;              // ... the VU that waits for it
+  // The queue slot (FillQueue): a second miss, its tag written, its fill
+  // after the fill slot's.
+  reg              q_q, q_d;           // it holds a miss (from the second clock after it)
+  reg              qnew_q;             // ... decided in the previous clock
+  reg              qend_q, qend_d;     // its fill has ended (the fill slot is still busy)
+  reg              qerr_q, qerr_d;     // ... in fill_err_i
+  reg              qkill_q, qkill_d;   // ... its line is to be cleared
+  reg  [IdxW-1:0]  qline_q;            // its D
+  reg  [SubW-1:0]  qsub_q;             // its word {Z0, Y0}
+  reg              qvu_q;              // its VU
   reg              clear_q, clear_d;   // the valid sweep runs
   reg              pend_q, pend_d;     // a sweep waits for the request in service
   reg              vol_q, vol_d;       // the waiting sweep is a new volume's
@@ -329,17 +356,50 @@ module rbcvr_board_cache_ctrl #(
   wire tag_hit = lk && tag_cmp == {1'b1, key};
   // The fill slot is in use (HitUnderMiss only: otherwise the lookup slot
   // covers it).
-  wire fbusy = Hum && (f_q || ans_q || tail_q || kill_q);
+  wire afly  = Fq ? af_q : f_q;
+  wire abusy = Hum && (afly || ans_q || tail_q || kill_q);
+  // The queue slot is in use; a miss decided into it sets q_q a clock late
+  // (qnew_q in between, a clock with no lookup), so that q_q's next value
+  // comes from registers, not from the tag compare.
+  wire qfull = q_q || qnew_q;
+  wire fbusy = abusy || qfull;
   // While it is, a lookup that misses (a second fill waits for the first) or
   // that lands on the line being filled (its tag is already the new block's,
   // its words are not all there yet, or it may still be cleared) is not
   // decided: it is looked up again when the fill slot is free, so the
   // lookups are decided in the order they were taken, as the model has them.
+  // With FillQueue a miss is decided while the queue slot is free, unless
+  // it lands on the fill slot's line, and then moves into the queue slot if
+  // the fill slot is busy; a lookup at either slot's line waits.
+  // The slots' lines are compared with D a clock ahead (D is in the tag
+  // address from t+2, the compare in t+3), against the values the slots
+  // will hold in t+3, and registered: the compare's clock sees two registers.
   wire same_line = tag_addr_q == fline_q;
-  wire defer = fbusy && lk && (!tag_hit || same_line);
-  wire hit   = tag_hit && !(fbusy && same_line);
-  wire miss  = lk && !tag_hit && !fbusy;
-  wire replay = dq_q && !fbusy;
+  // The clear's walk (FillQueue) compares the tag address of the next clock
+  // with the line a clock ahead, so that the tag address's enable sees a
+  // register, not the 9-bit compare.
+  reg  eqw_q;
+  wire walk_at = Fq ? eqw_q : same_line;
+  wire same_qline = tag_addr_q == qline_q;
+  reg  eqf_q, eqq_q;   // D equals the fill slot's / the queue slot's line (FillQueue)
+  wire in_fill   = abusy && eqf_q;
+  wire in_queue  = q_q && eqq_q;
+  wire defer = Fq ? lk && (in_fill || in_queue || (q_q && !tag_hit))
+                  : fbusy && lk && (!tag_hit || same_line);
+  wire hit   = Fq ? tag_hit && !in_fill && !in_queue
+                  : tag_hit && !(fbusy && same_line);
+  wire miss  = Fq ? lk && !tag_hit && !q_q && !in_fill
+                  : lk && !tag_hit && !fbusy;
+  wire replay = Fq ? dq_q && !qfull && !kill_q : dq_q && !fbusy;
+  // The queue slot moves into the fill slot when that is free (with the
+  // queued fill's end if that comes in this clock).
+  wire qmove = Fq && qfull && !abusy;
+  // A parity error comes at most two clocks after its fill's end, and the
+  // next fill's words come later: it belongs to the fill slot while that
+  // fill is out, answered or in its last clock (or nothing is queued), else
+  // to the queued fill.
+  wire to_queue   = Fq && qfull && !(af_q || ans_q || tail_q);
+  wire perr_queue = fill_perr_i && to_queue;
   wire answer_fill = ans_q && !fill_valid_i;
   // CD is free for a hit in the next clock unless the PCI device drives a
   // fill word on it or the fill's own answer takes it (always, with no fill).
@@ -355,12 +415,14 @@ module rbcvr_board_cache_ctrl #(
   wire port_free = (!svc_q || dq_q) && !take && !mwr_q;
   wire fill_end = f_q && (fill_done_i || fill_err_i);
   wire last_line = tag_addr_q == LastLine;
+  wire [IdxW-1:0] walk_next = last_line ? {IdxW{1'b0}} : tag_addr_q + 9'd1;
+  wire walk_step = clear_q || (kw_q && !walk_at);
 
   // Only a lookup that may start a fill loads the line address: a hit under
   // a fill leaves fill_addr_o alone.
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) line_q <= {LineW{1'b0}};
-    else if (s3_q && !fbusy) line_q <= line_addr;
+    else if (s3_q && (Fq ? !q_q : !fbusy)) line_q <= line_addr;
   end
   wire sweep_start = pend_q && !svc_q && !kill_q && !clear_q && !fbusy;
   wire sweep_req = invalidate_i || (ShortTag != 0 && mdrp_wr_i);
@@ -371,6 +433,10 @@ module rbcvr_board_cache_ctrl #(
   wire              fvu   = Hum ? fvu_q : vu_q;
   wire [SramAw-1:0] sram_line = {{SramPadW{1'b0}}, tag_addr_q, {SubW{1'b0}}};
   wire [SramAw-1:0] sram_fline = {{SramPadW{1'b0}}, fline, {SubW{1'b0}}};
+  // The words of the queued fill, once the fill slot's has ended, go to the
+  // queue slot's line.
+  wire [IdxW-1:0]   wline = (Fq && !af_q) ? qline_q : fline;
+  wire [SramAw-1:0] sram_wline = {{SramPadW{1'b0}}, wline, {SubW{1'b0}}};
 
   always @* begin
     hp_d        = hp_q;
@@ -389,8 +455,13 @@ module rbcvr_board_cache_ctrl #(
     err_d       = (err_q & ~err_clear_i) | (f_q & fill_err_i);
     perr_d      = (perr_q & ~err_clear_i) | fill_perr_i;
     rsp_valid_d = 2'b00;
-    sram_addr_d = fill_addr_sel ? sram_fline | {{(SramAw-SubW){1'b0}}, fill_valid_i ? fill_idx_i : fsub}
-                                : sram_line | {{(SramAw-SubW){1'b0}}, sub};
+    if (Fq)
+      sram_addr_d = fill_valid_i ? sram_wline | {{(SramAw-SubW){1'b0}}, fill_idx_i}
+                  : ans_q        ? sram_fline | {{(SramAw-SubW){1'b0}}, fsub}
+                                 : sram_line | {{(SramAw-SubW){1'b0}}, sub};
+    else
+      sram_addr_d = fill_addr_sel ? sram_fline | {{(SramAw-SubW){1'b0}}, fill_valid_i ? fill_idx_i : fsub}
+                                  : sram_line | {{(SramAw-SubW){1'b0}}, sub};
     sram_we_d   = 1'b0;
     sram_oe_d   = 1'b0;
     tag_addr_d  = tag_addr_q;
@@ -434,7 +505,6 @@ module rbcvr_board_cache_ctrl #(
       ans_d       = 1'b0;
       tail_d      = Hum;
     end
-
     // The tag RAM's one port: the miss's tag, a failed line's clear, the sweep.
     if (mwr_q) begin
       tag_we    = 1'b1;
@@ -444,7 +514,7 @@ module rbcvr_board_cache_ctrl #(
       // filled line and writes there: no multiplexer of its own in front of
       // the tag address, whose D path is the device's longest; it is rare
       // (a failed fill) and no request is taken meanwhile.
-      if (same_line) begin
+      if (walk_at) begin
         tag_we = 1'b1;
         kill_d = fill_perr_i;  // a parity error now needs a clear of its own
       end else begin
@@ -459,9 +529,9 @@ module rbcvr_board_cache_ctrl #(
         kw_d = 1'b1;
       end
     end
-    if (clear_q || (kw_q && !same_line)) begin
+    if (walk_step) begin
       tag_we     = clear_q;
-      tag_addr_d = last_line ? {IdxW{1'b0}} : tag_addr_q + 9'd1;
+      tag_addr_d = walk_next;
       if (last_line) clear_d = 1'b0;
     end else if (sweep_start) begin
       clear_d    = 1'b1;
@@ -486,6 +556,35 @@ module rbcvr_board_cache_ctrl #(
       end
     end
 
+    // The fill slots with FillQueue (in place of the fill statements above),
+    // written as sums of products so that the fill pins meet two LUT levels
+    // before the registers:
+    // - the fill out ends: the fill slot's answer, its error and its clear
+    //   (fill_err_i) follow as above; if it was the fill slot's and a miss is
+    //   queued, fill_req stays high for the queued fill. If it was the queued
+    //   fill (the fill slot still clearing a failed line), its end, error and
+    //   clear wait in the queue slot;
+    // - a miss goes into the fill slot if that is free, else into the queue
+    //   slot; fill_req is high from the next clock either way;
+    // - the queue slot moves into the fill slot when that is free, with its
+    //   fill out, or ended (answer pending), or ending in this clock;
+    // - a parity error clears the fill slot's line, or the queued fill's once
+    //   that has the fill out or has ended (to_queue).
+    if (Fq) begin
+      f_d     = (f_q && !(fill_done_i || fill_err_i)) || (fill_end && af_q && qfull) || miss;
+      af_d    = (af_q && !fill_end) || (miss && !abusy) || (qmove && !qend_q && !fill_end);
+      ans_d   = (ans_q && fill_valid_i) || (fill_end && (af_q || qmove)) || (qmove && qend_q);
+      aerr_d  = (fill_end && (af_q || qmove)) ? fill_err_i : (qmove && qend_q) ? qerr_q : aerr_q;
+      kill_d  = (kill_q && !(!mwr_q && kw_q && walk_at)) ||
+                (f_q && fill_err_i && (af_q || qmove)) ||
+                (fill_perr_i && (qmove || !to_queue)) ||
+                (qmove && qkill_q);
+      qend_d  = !qmove && (qend_q || (fill_end && !af_q));
+      qerr_d  = qmove ? 1'b0 : (fill_end && !af_q) ? fill_err_i : qerr_q;
+      qkill_d = !qmove && (qkill_q || (f_q && fill_err_i && !af_q) || perr_queue);
+      q_d     = qfull && !qmove;
+    end
+
     // Offer ready for the next clock to one VU, when the lookup slot is free.
     // A cache register write (an invalidate, a new MDRP) holds ready low from
     // the clock after it is on the pins, until its sweep has run: no request
@@ -507,6 +606,18 @@ module rbcvr_board_cache_ctrl #(
       dq_q         <= 1'b0;
       mwr_q        <= 1'b0;
       f_q          <= 1'b0;
+      af_q         <= 1'b0;
+      q_q          <= 1'b0;
+      qnew_q       <= 1'b0;
+      qend_q       <= 1'b0;
+      qerr_q       <= 1'b0;
+      qkill_q      <= 1'b0;
+      qline_q      <= {IdxW{1'b0}};
+      qsub_q       <= {SubW{1'b0}};
+      qvu_q        <= 1'b0;
+      eqf_q        <= 1'b0;
+      eqq_q        <= 1'b0;
+      eqw_q        <= 1'b0;
       ans_q        <= 1'b0;
       aerr_q       <= 1'b0;
       tail_q       <= 1'b0;
@@ -539,6 +650,12 @@ module rbcvr_board_cache_ctrl #(
       dq_q         <= dq_d;
       mwr_q        <= mwr_d;
       f_q          <= f_d;
+      af_q         <= Fq && af_d;
+      q_q          <= Fq && q_d;
+      qnew_q       <= Fq && miss && abusy;
+      qend_q       <= Fq && qend_d;
+      qerr_q       <= Fq && qerr_d;
+      qkill_q      <= Fq && qkill_d;
       ans_q        <= ans_d;
       aerr_q       <= aerr_d;
       tail_q       <= tail_d;
@@ -547,11 +664,24 @@ module rbcvr_board_cache_ctrl #(
       // The fill slot follows the lookup slot while it is free, so it holds
       // a miss's line, word and VU from the clock after the miss (a shallow
       // enable instead of the compare's).
-      if (!fbusy) begin
-        fline_q <= tag_addr_q;
-        fsub_q  <= sub;
-        fvu_q   <= vu_q;
+      // With FillQueue the queue slot follows it the same way while it is
+      // free, and moves into the fill slot when that is free.
+      if (!abusy) begin
+        fline_q <= qfull ? qline_q : tag_addr_q;
+        fsub_q  <= qfull ? qsub_q : sub;
+        fvu_q   <= qfull ? qvu_q : vu_q;
       end
+      if (!q_q) begin
+        qline_q <= tag_addr_q;
+        qsub_q  <= sub;
+        qvu_q   <= vu_q;
+      end
+      // The slots' lines in the next clock: the fill slot follows the queue
+      // slot or the lookup (D itself) while it is free, the queue slot the
+      // lookup while it is free.
+      eqf_q <= Fq && (abusy ? same_line : !q_q || same_qline);
+      eqw_q <= Fq && (walk_step ? walk_next == fline_q : same_line);
+      eqq_q <= Fq && (!q_q || same_qline);
       clear_q      <= clear_d;
       pend_q       <= pend_d;
       vol_q        <= vol_d;

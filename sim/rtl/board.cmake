@@ -20,6 +20,11 @@ if(NOT DEFINED RBCVR_VERILATOR_ARGS)
   set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
 endif()
 
+# RBCVR_BOARD_CACHE_DEFINES builds both board models with other settings of
+# the cache device, e.g. "+define+RBCVR_CACHE_FILL_QUEUE=1" for the fill queue
+# or also "+define+RBCVR_CACHE_SHORT_TAG=1" for 16-bit tags (docs/rtl_cache.md,
+# "Fill queue"; rtl/board/rbcvr_board.v). Empty: the board as it is.
+set(RBCVR_BOARD_CACHE_DEFINES "" CACHE STRING "Verilator defines for the board's cache device (measurements)")
 foreach(cfg "Vrbcvr_board;2" "Vrbcvr_board1;1")
   list(GET cfg 0 prefix)
   list(GET cfg 1 vus)
@@ -29,7 +34,7 @@ foreach(cfg "Vrbcvr_board;2" "Vrbcvr_board1;1")
     TOP_MODULE rbcvr_board_bench
     PREFIX ${prefix}
     TRACE_FST
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} -GVUS=${vus} -DRBCVR_OBSERVE --timescale 1ns/1ps
+    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} -GVUS=${vus} -DRBCVR_OBSERVE --timescale 1ns/1ps ${RBCVR_BOARD_CACHE_DEFINES}
     OPT_FAST -O2
     OPT_SLOW -O1
     OPT_GLOBAL -O2)

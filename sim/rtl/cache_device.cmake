@@ -41,3 +41,15 @@ verilate(rbcvr_rtl
   OPT_FAST -O2
   OPT_SLOW -O1
   OPT_GLOBAL -O2)
+# The fill queue (FillQueue = 1: a second miss decided under a fill, its fill
+# requested so that the PCI master starts it as the first ends), run through
+# the same suite.
+verilate(rbcvr_rtl
+  SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
+  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
+  TOP_MODULE rbcvr_cache_device
+  PREFIX Vrbcvr_cache_device_fillq
+  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE -GFillQueue=1
+  OPT_FAST -O2
+  OPT_SLOW -O1
+  OPT_GLOBAL -O2)

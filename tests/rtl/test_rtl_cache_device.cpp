@@ -26,6 +26,7 @@
 #include <verilated.h>
 
 #include <cstdio>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <random>
@@ -34,6 +35,7 @@
 #include <vector>
 
 #include "Vrbcvr_cache_device.h"
+#include "Vrbcvr_cache_device_fillq.h"
 #include "Vrbcvr_cache_device_serial.h"
 #include "Vrbcvr_cache_device_short.h"
 #include "hls/vu.hpp"
@@ -97,6 +99,9 @@ class Golden {
 
 template <class V>
 class DeviceBench {
+  // FillQueue = 1: fill_addr_o may change once the PCI master has taken it.
+  static constexpr bool kFillQueue = std::is_same_v<V, Vrbcvr_cache_device_fillq>;
+
  public:
   struct Options {
     uint32_t seed = 1;
@@ -195,6 +200,10 @@ class DeviceBench {
   uint64_t answers[2] = {0, 0};
   uint64_t max_wait_takes = 0;  // the other VU's takes while a VU's request waited
   uint64_t takes_during_fill = 0;  // requests taken while fill_req is high
+  // Misses decided while another fill was out or waiting (the fill queue),
+  // and fills started in the clock the PCI master is idle again after the
+  // previous one's fill_done or fill_err (back to back on the bus).
+  uint64_t queued_misses = 0, back_to_back = 0;
   // Take to rsp_valid: hits with no fill out while they waited, hits under a
   // fill (which wait for CD, or for the fill of their own line), misses taken
   // with no fill out, misses taken under another fill (which wait for it).
@@ -218,7 +227,7 @@ class DeviceBench {
     bool under_fill = false;  // a fill was out while this request waited
     bool fill_at_take = false;  // ... already when it was taken
   };
-  // A taken request, until its lookup is decided.
+  // A taken request, until its lookup is decided; a miss, until its fill starts.
   struct Taken {
     BlockCoord block;
     int vu;
@@ -286,12 +295,12 @@ class DeviceBench {
                                   (t.dbg_hit_o ? "hit" : "miss") + ", model " + (want ? "hit" : "miss"));
         // The answer's latency class: a hit or a fill.
         vu_[e.vu].hit = t.dbg_hit_o;
-        // A miss is the fill that starts now (a miss under a fill is not
-        // decided until that fill is over).
+        // A miss is the next fill to start, after those decided before it
+        // (without the fill queue a miss under a fill is not decided until
+        // that fill is over, so there is at most one).
         if (!t.dbg_hit_o) {
-          serving_ = e.vu;
-          serving_line_ = e.line;
-          serving_block_ = b;
+          if (f_active_ || !misses_.empty()) ++queued_misses;
+          misses_.push_back(e);
         }
       }
     }
@@ -335,7 +344,7 @@ class DeviceBench {
       }
     }
     // The fill port, as the PCI device sees it this clock.
-    if (t.fill_req_o && f_active_ && t.fill_addr_o != f_line_)
+    if (!kFillQueue && t.fill_req_o && f_active_ && t.fill_addr_o != f_line_)
       fail(&protocol_faults, "fill_addr changed during the fill");
   }
 
@@ -375,9 +384,13 @@ class DeviceBench {
   }
 
   void next_fill(V& t) {
+    // As the PCI master: fill_done/fill_err in clock c (the master's s_end),
+    // idle in c+1, where a fill_req high (still or again) starts the next
+    // fill with the fill_addr of that clock.
     const bool ended = f_done_ || f_err_;
     f_valid_ = f_done_ = f_err_ = false;
     f_perr_ = clock_ + 1 == perr_at_;
+    if (ended) ended_at_ = clock_;
     if (!t.fill_req_o || ended) {
       f_active_ = false;
       return;
@@ -385,7 +398,16 @@ class DeviceBench {
     if (!f_active_) {
       f_active_ = true;
       ++fills;
+      if (clock_ == ended_at_ + 1) ++back_to_back;
       f_line_ = t.fill_addr_o;
+      if (misses_.empty()) {
+        fail(&protocol_faults, "fill_req without a miss");
+      } else {
+        serving_ = misses_.front().vu;
+        serving_line_ = misses_.front().line;
+        serving_block_ = misses_.front().block;
+        misses_.pop_front();
+      }
       if (f_line_ != serving_line_) fail(&addr_errors, "fill address is not element_address >> 4");
       f_got_ = 0;
       f_wait_ = opt_.min_delay + int(rng_() % uint32_t(opt_.max_delay - opt_.min_delay + 1));
@@ -430,6 +452,8 @@ class DeviceBench {
   Vu vu_[2];
   bool dry_[2] = {true, true};  // next_cell had no more for this VU
   std::vector<Taken> taken_;
+  std::deque<Taken> misses_;  // decided misses whose fill has not started
+  uint64_t ended_at_ = ~uint64_t(0) - 1;  // the clock of the last fill_done or fill_err
   int serving_ = 0;  // the VU whose miss the fill out is
   static constexpr uint64_t kFillHeld = 6;
   uint64_t since_fill_ = kFillHeld;
@@ -504,6 +528,7 @@ uint8_t rnd7(std::mt19937& g) { return uint8_t(g() % 128); }
 using Full = Vrbcvr_cache_device;        // 22-bit tags: the contract
 using Short = Vrbcvr_cache_device_short;  // ShortTag = 1: 16-bit tags, a sweep per MDRP
 using Serial = Vrbcvr_cache_device_serial;  // HitUnderMiss = 0: the paper's one request at a time
+using FillQ = Vrbcvr_cache_device_fillq;    // FillQueue = 1: a second miss's fill queued behind the first
 
 TEST(RtlCacheDevice, ResetSweepsTheValidFlags) {
   DeviceBench<Full> b({.seed = 5});
@@ -572,12 +597,23 @@ void two_random_vus_equal_the_model() {
     for (uint64_t c : b.hit_clocks_under_fill) ASSERT_GE(c, kHitClocks) << "a hit's clocks from the take";
     std::printf("seed %u: %zu hits with no fill out, %zu under a fill, %llu takes during a fill\n", seed,
                 b.hit_clocks.size(), b.hit_clocks_under_fill.size(), (unsigned long long)b.takes_during_fill);
+    std::printf("seed %u: %llu misses queued behind a fill, %llu fills back to back\n", seed,
+                (unsigned long long)b.queued_misses, (unsigned long long)b.back_to_back);
     if constexpr (std::is_same_v<V, Vrbcvr_cache_device_serial>) {
       // The paper's controller: nothing is taken while a fill is out.
       EXPECT_EQ(b.takes_during_fill, 0u) << "one request at a time, from take to answer";
     } else {
       EXPECT_GT(b.takes_during_fill, 0u) << "requests are taken while a fill is out";
       EXPECT_GT(b.hit_clocks_under_fill.size(), b.hit_clocks.size() / 10) << "hits are answered under a fill";
+    }
+    if constexpr (std::is_same_v<V, Vrbcvr_cache_device_fillq>) {
+      // The fill queue: second misses decided under a fill, their fills
+      // started in the clock the master is idle again.
+      EXPECT_GT(b.queued_misses, b.fills / 10) << "misses are queued behind a fill";
+      EXPECT_GT(b.back_to_back, b.fills / 10) << "queued fills start as the previous one ends";
+    } else {
+      EXPECT_EQ(b.queued_misses, 0u) << "a miss under a fill waits for it";
+      EXPECT_EQ(b.back_to_back, 0u) << "no fill starts right after another";
     }
     EXPECT_LE(b.max_wait_takes, 1u) << "a waiting VU is served after at most one request of the other";
   }
@@ -594,9 +630,15 @@ TEST(RtlCacheDevice, ShortTagEqualsTheModelSweptPerMdrp) { two_random_vus_equal_
 // the same answers and lookups, and no request taken while a fill is out.
 TEST(RtlCacheDevice, SerialControllerEqualsTheModel) { two_random_vus_equal_the_model<Serial>(); }
 
-TEST(RtlCacheDevice, NeitherVuStarves) {
+// The fill queue (FillQueue = 1, docs/rtl_cache.md): the same answers and
+// lookups in the same order, misses decided under a fill and their fills
+// back to back.
+TEST(RtlCacheDevice, FillQueueEqualsTheModel) { two_random_vus_equal_the_model<FillQ>(); }
+
+template <class V>
+void neither_vu_starves() {
   // Both VUs ask again in the clock after their answer, always.
-  DeviceBench<Full> b({.seed = 9, .min_delay = 0, .max_delay = 3, .vu_pause_max = 0});
+  DeviceBench<V> b({.seed = 9, .min_delay = 0, .max_delay = 3, .vu_pause_max = 0});
   b.set_base(0x00100000u);
   b.set_bits({7, 7, 7});
   const uint8_t mdrp[3] = {64, 64, 64};
@@ -616,10 +658,13 @@ TEST(RtlCacheDevice, NeitherVuStarves) {
   EXPECT_NEAR(share, 0.5, 0.02) << "round robin: VU 0 " << b.answers[0] << ", VU 1 " << b.answers[1];
   EXPECT_LE(b.max_wait_takes, 1u);
 }
+TEST(RtlCacheDevice, NeitherVuStarves) { neither_vu_starves<Full>(); }
+TEST(RtlCacheDevice, FillQueueNeitherVuStarves) { neither_vu_starves<FillQ>(); }
 
-TEST(RtlCacheDevice, AbortsAndParityErrors) {
+template <class V>
+void aborts_and_parity_errors() {
   for (uint32_t seed : {11u, 12u}) {
-    DeviceBench<Full> b({.seed = seed, .abort_percent = 8, .perr_percent = 8});
+    DeviceBench<V> b({.seed = seed, .abort_percent = 8, .perr_percent = 8});
     std::mt19937 g(seed);
     const Bits bits{6, 7, 5};
     b.set_base(0x02000000u);
@@ -638,6 +683,9 @@ TEST(RtlCacheDevice, AbortsAndParityErrors) {
     expect_clean(b);  // an aborted fill answered 0; a killed line misses next time
     EXPECT_GT(b.aborts, 5u);
     EXPECT_GT(b.perrs, 5u);
+    if constexpr (std::is_same_v<V, FillQ>) {
+      EXPECT_GT(b.back_to_back, 10u) << "fills queued behind failed ones too";
+    }
     EXPECT_EQ(b.m().cache_status_o, 6u) << "both sticky bits, no sweep";
     // CONTROL bit 1 clears them.
     b.clear_errors();
@@ -645,9 +693,12 @@ TEST(RtlCacheDevice, AbortsAndParityErrors) {
     EXPECT_EQ(b.m().cache_status_o, 0u);
   }
 }
+TEST(RtlCacheDevice, AbortsAndParityErrors) { aborts_and_parity_errors<Full>(); }
+TEST(RtlCacheDevice, FillQueueAbortsAndParityErrors) { aborts_and_parity_errors<FillQ>(); }
 
-TEST(RtlCacheDevice, InvalidateSweepsAndClearsTheStickyBits) {
-  DeviceBench<Full> b({.seed = 21, .abort_percent = 50});
+template <class V>
+void invalidate_sweeps_and_clears_the_sticky_bits() {
+  DeviceBench<V> b({.seed = 21, .abort_percent = 50});
   b.set_base(0x1000u);
   b.set_bits({4, 4, 4});
   const uint8_t mdrp[3] = {3, 4, 5};
@@ -681,6 +732,50 @@ TEST(RtlCacheDevice, InvalidateSweepsAndClearsTheStickyBits) {
   expect_clean(b);
   (void)hits1;
 }
+TEST(RtlCacheDevice, InvalidateSweepsAndClearsTheStickyBits) { invalidate_sweeps_and_clears_the_sticky_bits<Full>(); }
+TEST(RtlCacheDevice, FillQueueInvalidateSweepsAndClearsTheStickyBits) { invalidate_sweeps_and_clears_the_sticky_bits<FillQ>(); }
+
+// Both VUs ask at once, always, for cells anywhere in a 256^3 volume, so
+// nearly every lookup misses: with the fill queue the other VU's miss is
+// decided under the first fill and its fill_req, with its line on fill_addr,
+// is up in the clock the PCI master is idle again after fill_done (the bench's
+// responder starts it there and checks the address); without it no fill
+// starts in that clock.
+template <class V>
+void second_fill_starts_as_the_first_ends(uint64_t* fills, uint64_t* back_to_back, uint64_t* clocks) {
+  DeviceBench<V> b({.seed = 51, .min_delay = 3, .max_delay = 3, .gap_percent = 0, .vu_pause_max = 0});
+  b.set_base(0x00400000u);
+  b.set_bits({8, 8, 8});
+  const uint8_t mdrp[3] = {64, 64, 64};
+  b.set_mdrp(mdrp);
+  std::mt19937 g(51);
+  int left = 600;
+  b.next_cell = [&](int, Cell* c) {
+    if (left <= 0) return false;
+    --left;
+    *c = {uint32_t(g() % 256), uint32_t(g() % 256), uint32_t(g() % 256)};
+    return true;
+  };
+  ASSERT_TRUE(b.drain());
+  expect_clean(b);
+  EXPECT_EQ(b.answers[0] + b.answers[1], 600u);
+  *fills = b.fills;
+  *back_to_back = b.back_to_back;
+  *clocks = b.clock();
+}
+
+TEST(RtlCacheDevice, FillQueueStartsTheSecondFillAsTheFirstEnds) {
+  uint64_t fills_q = 0, b2b_q = 0, clocks_q = 0, fills = 0, b2b = 0, clocks = 0;
+  second_fill_starts_as_the_first_ends<FillQ>(&fills_q, &b2b_q, &clocks_q);
+  second_fill_starts_as_the_first_ends<Full>(&fills, &b2b, &clocks);
+  std::printf("fill queue: %llu fills, %llu back to back, %llu clocks; without: %llu fills, %llu, %llu clocks\n",
+              (unsigned long long)fills_q, (unsigned long long)b2b_q, (unsigned long long)clocks_q,
+              (unsigned long long)fills, (unsigned long long)b2b, (unsigned long long)clocks);
+  EXPECT_GT(fills_q, 500u) << "nearly every lookup misses";
+  EXPECT_GT(b2b_q, fills_q * 3 / 4) << "the other VU's fill follows each fill at once";
+  EXPECT_EQ(b2b, 0u) << "without the queue a second miss waits for the first fill's answer";
+  EXPECT_LT(clocks_q * 10, clocks * 9) << "and the queue takes fewer clocks for the same requests";
+}
 
 TEST(RtlCacheDevice, AddressFormationForEveryBitsSetting) {
   // Every fill address is checked against hls::element_address >> 4 (and
@@ -712,11 +807,12 @@ TEST(RtlCacheDevice, AddressFormationForEveryBitsSetting) {
   EXPECT_GT(fills, 1000u);
 }
 
-TEST(RtlCacheDevice, MissClocks) {
+template <class V>
+void miss_clocks() {
   // With the PCI device's first word 0..1 clocks after fill_req and no gaps:
   // take t, lookup t+3, fill_req t+4, words on CD from t+5 or t+6 (four
   // clocks), answered two clocks after fill_done, when no other fill is out.
-  DeviceBench<Full> b({.seed = 41, .min_delay = 0, .max_delay = 0, .gap_percent = 0});
+  DeviceBench<V> b({.seed = 41, .min_delay = 0, .max_delay = 0, .gap_percent = 0});
   b.set_base(0x40u << 4);
   b.set_bits({8, 8, 8});
   const uint8_t mdrp[3] = {0, 0, 0};
@@ -734,7 +830,16 @@ TEST(RtlCacheDevice, MissClocks) {
   for (uint64_t c : b.miss_clocks) EXPECT_EQ(c, kHitClocks + 1 + 1 + 4 + 1) << "a miss's clocks from the take";
   // A miss taken under the other VU's fill is looked up again when that fill
   // is over: never sooner.
-  for (uint64_t c : b.miss_clocks_under_fill) EXPECT_GT(c, kHitClocks + 1 + 1 + 4 + 1);
+  // With the fill queue one taken as that fill ends (in its answer or its
+  // parity-error clock) is decided at once, as with no fill out.
+  for (uint64_t c : b.miss_clocks_under_fill) {
+    if constexpr (std::is_same_v<V, FillQ>)
+      EXPECT_GE(c, kHitClocks + 1 + 1 + 4 + 1);
+    else
+      EXPECT_GT(c, kHitClocks + 1 + 1 + 4 + 1);
+  }
 }
+TEST(RtlCacheDevice, MissClocks) { miss_clocks<Full>(); }
+TEST(RtlCacheDevice, FillQueueMissClocks) { miss_clocks<FillQ>(); }
 
 }  // namespace
