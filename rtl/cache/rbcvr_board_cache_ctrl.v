@@ -373,17 +373,22 @@ module rbcvr_board_cache_ctrl #(
   // the fill slot is busy; a lookup at either slot's line waits.
   // The slots' lines are compared with D a clock ahead (D is in the tag
   // address from t+2, the compare in t+3), against the values the slots
-  // will hold in t+3, and registered: the compare's clock sees two registers.
+  // will hold in t+3, and registered with whether the slot may then be busy
+  // (a superset: a lookup deferred needlessly is looked up again), so that
+  // the compare's clock sees one register for each.
   wire same_line = tag_addr_q == fline_q;
   // The clear's walk (FillQueue) compares the tag address of the next clock
   // with the line a clock ahead, so that the tag address's enable sees a
-  // register, not the 9-bit compare.
+  // register, not the 9-bit compare: while it steps, the next address is the
+  // line when this one is the line minus 1 (mod 384), registered from the
+  // fill slot's line, which holds while the slot is busy.
   reg  eqw_q;
+  reg  [IdxW-1:0] flm1_q;
   wire walk_at = Fq ? eqw_q : same_line;
   wire same_qline = tag_addr_q == qline_q;
-  reg  eqf_q, eqq_q;   // D equals the fill slot's / the queue slot's line (FillQueue)
-  wire in_fill   = abusy && eqf_q;
-  wire in_queue  = q_q && eqq_q;
+  reg  inf_q, inq_q;   // D is the line of the fill slot / the queue slot in use (FillQueue)
+  wire in_fill   = inf_q;
+  wire in_queue  = inq_q;
   wire defer = Fq ? lk && (in_fill || in_queue || (q_q && !tag_hit))
                   : fbusy && lk && (!tag_hit || same_line);
   wire hit   = Fq ? tag_hit && !in_fill && !in_queue
@@ -615,9 +620,10 @@ module rbcvr_board_cache_ctrl #(
       qline_q      <= {IdxW{1'b0}};
       qsub_q       <= {SubW{1'b0}};
       qvu_q        <= 1'b0;
-      eqf_q        <= 1'b0;
-      eqq_q        <= 1'b0;
+      inf_q        <= 1'b0;
+      inq_q        <= 1'b0;
       eqw_q        <= 1'b0;
+      flm1_q       <= {IdxW{1'b0}};
       ans_q        <= 1'b0;
       aerr_q       <= 1'b0;
       tail_q       <= 1'b0;
@@ -676,12 +682,16 @@ module rbcvr_board_cache_ctrl #(
         qsub_q  <= sub;
         qvu_q   <= vu_q;
       end
-      // The slots' lines in the next clock: the fill slot follows the queue
-      // slot or the lookup (D itself) while it is free, the queue slot the
-      // lookup while it is free.
-      eqf_q <= Fq && (abusy ? same_line : !q_q || same_qline);
-      eqw_q <= Fq && (walk_step ? walk_next == fline_q : same_line);
-      eqq_q <= Fq && (!q_q || same_qline);
+      // The slots in the next clock: the fill slot is busy then only if it
+      // is now and not in its last clock (its line held; a parity error
+      // keeps it), or the queue slot moves into it, or a (late) parity error
+      // clears its line (it follows the lookup, D itself); the queue slot
+      // only if it is in use now (no miss is queued in this clock).
+      inf_q <= Fq && (abusy ? same_line && (af_q || ans_q || kill_q || fill_perr_i)
+                            : qfull ? same_qline : fill_perr_i);
+      eqw_q <= Fq && (walk_step ? tag_addr_q == flm1_q : same_line);
+      flm1_q <= fline_q == {IdxW{1'b0}} ? LastLine : fline_q - 9'd1;
+      inq_q <= Fq && qfull && same_qline;
       clear_q      <= clear_d;
       pend_q       <= pend_d;
       vol_q        <= vol_d;
