@@ -690,7 +690,7 @@ module rbcvr_board_cache_ctrl #(
       inf_q <= Fq && (abusy ? same_line && (af_q || ans_q || kill_q || fill_perr_i)
                             : qfull ? same_qline : fill_perr_i);
       eqw_q <= Fq && (walk_step ? tag_addr_q == flm1_q : same_line);
-      flm1_q <= fline_q == {IdxW{1'b0}} ? LastLine : fline_q - 9'd1;
+      if (Fq) flm1_q <= fline_q == {IdxW{1'b0}} ? LastLine : fline_q - 9'd1;
       inq_q <= Fq && qfull && same_qline;
       clear_q      <= clear_d;
       pend_q       <= pend_d;
