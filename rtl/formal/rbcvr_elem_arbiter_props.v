@@ -1,0 +1,108 @@
+// Formal property wrapper for rbcvr_elem_arbiter (the k+1 card's element
+// arbiter between the two VUs and the cache controller).
+//
+// Assumed: a VU that raises req_valid keeps it, with the same request, until
+// the clock its req_ready is high (a valid/ready handshake), and the cache
+// controller is ready at least once in every READY_GAP clocks.  Asserted: one
+// grant at a time, a grant only to a requester and only with ready_i, a grant
+// whenever the controller is ready and someone asks, the multiplexed fields
+// are the granted unit's, and no unit waits longer than 2 * READY_GAP clocks.
+`default_nettype none
+
+module rbcvr_elem_arbiter_props #(
+  parameter integer READY_GAP = 4
+) (
+  input wire        clk,
+  input wire [1:0]  req_valid_i,
+  input wire [63:0] req_addr_i,
+  input wire [15:0] req_x_i,
+  input wire [15:0] req_y_i,
+  input wire [15:0] req_z_i,
+  input wire        ready_i
+);
+`ifdef FORMAL
+  reg rst_q = 1'b0;
+  reg past_q = 1'b0;
+  always @(posedge clk) begin
+    rst_q <= 1'b1;
+    past_q <= rst_q;
+  end
+
+  wire [1:0]  req_ready_o;
+  wire        valid_o, vu_o;
+  wire [31:0] addr_o;
+  wire [20:0] blk_o;
+  wire [1:0]  sub_o;
+
+  rbcvr_elem_arbiter dut (
+    .clk_i(clk), .rst_ni(rst_q),
+    .req_valid_i(req_valid_i), .req_addr_i(req_addr_i),
+    .req_x_i(req_x_i), .req_y_i(req_y_i), .req_z_i(req_z_i),
+    .req_ready_o(req_ready_o), .ready_i(ready_i),
+    .valid_o(valid_o), .addr_o(addr_o), .blk_o(blk_o), .sub_o(sub_o), .vu_o(vu_o)
+  );
+
+  reg [1:0]  p_valid = 2'b00, p_ready = 2'b00;
+  reg [63:0] p_addr = 64'd0;
+  reg [7:0]  wait0 = 8'd0, wait1 = 8'd0, rgap = 8'd0;
+  always @(posedge clk) begin
+    p_valid <= req_valid_i;
+    p_ready <= req_ready_o;
+    p_addr <= req_addr_i;
+    wait0 <= (req_valid_i[0] && !req_ready_o[0]) ? wait0 + 8'd1 : 8'd0;
+    wait1 <= (req_valid_i[1] && !req_ready_o[1]) ? wait1 + 8'd1 : 8'd0;
+    rgap <= ready_i ? 8'd0 : rgap + 8'd1;
+  end
+
+  // The VUs and the controller.
+  always @(*) begin
+    if (!rst_q) assume(req_valid_i == 2'b00);
+    if (p_valid[0] && !p_ready[0]) assume(req_valid_i[0] && req_addr_i[31:0] == p_addr[31:0]);
+    if (p_valid[1] && !p_ready[1]) assume(req_valid_i[1] && req_addr_i[63:32] == p_addr[63:32]);
+    if (rgap >= READY_GAP - 1) assume(ready_i);
+  end
+
+`ifdef FORMAL_GROUP
+  localparam integer GROUP = `FORMAL_GROUP;
+`else
+  localparam integer GROUP = 0;
+`endif
+  wire g_safe = past_q && (GROUP == 0 || GROUP == 1);
+  wire g_live = past_q && (GROUP == 0 || GROUP == 2);
+`ifndef FORMAL_COVER
+  always @(*) begin
+    if (g_safe) begin
+      assert(req_ready_o != 2'b11);                          // one grant at a time
+      assert((req_ready_o & ~req_valid_i) == 2'b00);         // only to a requester
+      if (req_ready_o != 2'b00) assert(ready_i);             // only when the controller takes it
+      if (ready_i && req_valid_i != 2'b00) assert(req_ready_o != 2'b00);  // work-conserving
+      assert(valid_o == (req_valid_i != 2'b00));
+      if (req_ready_o[0]) assert(!vu_o && addr_o == req_addr_i[31:0]);
+      if (req_ready_o[1]) assert(vu_o && addr_o == req_addr_i[63:32]);
+    end
+    if (g_live) begin
+      // Neither VU starves: a waiting request is taken within 2 * READY_GAP.
+      assert(wait0 < 2 * READY_GAP);
+      assert(wait1 < 2 * READY_GAP);
+    end
+  end
+`endif
+
+  // Covers: both asking at once, each served in turn.
+  reg both_q = 1'b0;
+  always @(posedge clk) both_q <= (req_valid_i == 2'b11 && req_ready_o[0]) || (both_q && !req_ready_o[1]);
+`ifdef FORMAL_COVER
+`define RBCVR_COVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
+`else
+`define RBCVR_COVER(n, c) cover(c);
+`endif
+  always @(posedge clk) begin
+    if (past_q) begin
+      `RBCVR_COVER(1, both_q && req_ready_o[1])                      // VU0 then VU1 under contention
+      `RBCVR_COVER(2, wait1 == 2 * READY_GAP - 1 && req_ready_o[1])  // the longest wait, reached
+    end
+  end
+`undef RBCVR_COVER
+`endif
+endmodule
+`default_nettype wire

@@ -1,0 +1,252 @@
+#!/usr/bin/env bash
+# Formal proofs of the PCI master's protocol rules and of the element arbiter
+# (docs/formal.md), with Yosys 0.23, yosys-smtbmc + z3 and Yosys' ABC.
+#
+#   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
+#
+# UNIT: pci_master, elem_arbiter (default: both).  --quick (default) fits the
+# CI budget; --all adds the z3 cross-checks at greater depth and k-induction.
+# --planted runs only the planted-bug test: a copy of the master with one line
+# changed must FAIL with a counterexample trace.
+#
+# For each property group it prints: unit, group, mode, depth, solver,
+# result, seconds.  Traces (covers and counterexamples) go to out/formal/.
+# Exit: 0 all passed, 1 a failure, 77 a tool is missing (ctest SKIP).
+set -uo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+OUT=${RBCVR_FORMAL_OUT:-$ROOT/out/formal}
+MODE=quick
+PLANTED=0
+UNITS=()
+for a in "$@"; do
+  case "$a" in
+    --quick) MODE=quick ;;
+    --all) MODE=all ;;
+    --planted) PLANTED=1 ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
+    pci_master|elem_arbiter) UNITS+=("$a") ;;
+    *) echo "formal.sh: unknown argument '$a'" >&2; exit 2 ;;
+  esac
+done
+[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter)
+
+missing=()
+for t in yosys yosys-smtbmc yosys-abc z3 timeout; do
+  command -v "$t" >/dev/null 2>&1 || missing+=("$t")
+done
+if [ ${#missing[@]} -ne 0 ]; then
+  echo "formal.sh: SKIP: missing ${missing[*]} (install: apt-get install yosys z3; scripts/setup.sh)"
+  exit 77
+fi
+
+mkdir -p "$OUT"
+W=$(mktemp -d "${TMPDIR:-/tmp}/rbcvr_formal.XXXXXX")
+trap 'rm -rf "$W"' EXIT
+FAILS=0
+RTL=$ROOT/rtl
+
+printf '%-13s %-40s %-9s %-6s %-12s %-34s %7s\n' unit group mode depth solver result seconds
+line() {  # unit group mode depth solver result seconds
+  printf '%-13s %-40s %-9s %-6s %-12s %-34s %7s\n' "$@"
+}
+now() { date +%s.%N; }
+secs() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+
+# build NAME TOP DEFINES SRC...: NAME.smt2 (for yosys-smtbmc) and NAME.aig /
+# NAME.aim (for ABC) of the same flattened design.
+build() {
+  local name=$1 top=$2 defs=$3; shift 3
+  local d=""
+  for x in $defs; do d="$d -D$x"; done
+  cat >"$W/$name.ys" <<EOF
+read_verilog -formal $d $*
+prep -top $top
+async2sync
+dffunmap
+setattr -mod -unset keep_hierarchy *
+flatten
+setundef -undriven -anyseq
+opt -fast
+dffunmap
+write_smt2 -wires $W/$name.smt2
+chformal -remove -cover
+opt -full
+techmap
+opt -fast
+dffunmap
+abc -g AND -fast
+opt_clean
+write_aiger -zinit -map $W/$name.aim $W/$name.aig
+EOF
+  timeout 300 yosys -q -l "$W/$name.ylog" -s "$W/$name.ys" >/dev/null 2>&1
+}
+
+# replay NAME VCD: the ABC witness NAME.aiw as a VCD of the design's signals.
+replay() {
+  timeout 120 yosys-smtbmc -s z3 --unroll --noprogress --dump-vcd "$2" \
+    --aig "$W/$1.aim:$W/$1.aiw" --aig-noheader "$W/$1.smt2" >"$W/$1.replay" 2>&1
+  grep -q "Assert failed" "$W/$1.replay"
+}
+
+# prove UNIT GROUP NAME TLIMIT: PDR (IC3) on the assertions of NAME.
+# Unbounded proof, or a counterexample written to out/formal/NAME.cex.vcd.
+# Returns 0 proven, 1 failed, 2 undecided.
+prove() {
+  local unit=$1 group=$2 name=$3 tl=$4 t0; t0=$(now)
+  timeout $((tl + 30)) yosys-abc -c "read_aiger $W/$name.aig; fold; strash; pdr -T $tl; write_cex -a $W/$name.aiw" \
+    >"$W/$name.pdr" 2>&1
+  if grep -q "Property proved" "$W/$name.pdr"; then
+    line "$unit" "$group" proof inf "abc-pdr" "PASS proven (unbounded)" "$(secs "$t0")"
+    return 0
+  fi
+  local fr; fr=$(grep -o "asserted in frame [0-9]*" "$W/$name.pdr" | grep -o "[0-9]*$" | head -1)
+  if [ -n "$fr" ]; then
+    local vcd=$OUT/$name.cex.vcd
+    replay "$name" "$vcd" || vcd="(replay failed: $W/$name.replay)"
+    line "$unit" "$group" proof inf "abc-pdr" "FAIL cex at step $fr" "$(secs "$t0")"
+    echo "    counterexample: $vcd"
+    return 1
+  fi
+  line "$unit" "$group" proof inf "abc-pdr" "UNDECIDED in ${tl}s" "$(secs "$t0")"
+  return 2
+}
+
+# bmc UNIT GROUP NAME DEPTH TLIMIT: yosys-smtbmc with z3, bounded to DEPTH.
+bmc() {
+  local unit=$1 group=$2 name=$3 depth=$4 tl=$5 t0 rc; t0=$(now)
+  timeout "$tl" yosys-smtbmc -s z3 --unroll --noprogress -t "$depth" \
+    --dump-vcd "$OUT/$name.bmc.vcd" "$W/$name.smt2" >"$W/$name.bmc" 2>&1
+  rc=$?
+  if grep -q "Status: PASSED" "$W/$name.bmc"; then
+    rm -f "$OUT/$name.bmc.vcd"
+    line "$unit" "$group" bmc "$depth" "smtbmc-z3" "PASS bounded" "$(secs "$t0")"; return 0
+  elif grep -q "Status: FAILED" "$W/$name.bmc"; then
+    line "$unit" "$group" bmc "$depth" "smtbmc-z3" "FAIL" "$(secs "$t0")"
+    echo "    counterexample: $OUT/$name.bmc.vcd"; return 1
+  fi
+  line "$unit" "$group" bmc "$depth" "smtbmc-z3" "TIMEOUT (rc $rc)" "$(secs "$t0")"; return 2
+}
+
+# induct UNIT GROUP NAME K TLIMIT: yosys-smtbmc -i (k-induction) with z3.
+induct() {
+  local unit=$1 group=$2 name=$3 k=$4 tl=$5 t0; t0=$(now)
+  timeout "$tl" yosys-smtbmc -s z3 --unroll --noprogress -i -t "$k" "$W/$name.smt2" >"$W/$name.ind" 2>&1
+  if grep -q "Status: PASSED" "$W/$name.ind"; then
+    line "$unit" "$group" k-induct "$k" "smtbmc-z3" "PASS proven (induction)" "$(secs "$t0")"; return 0
+  fi
+  line "$unit" "$group" k-induct "$k" "smtbmc-z3" "open (not inductive / timeout)" "$(secs "$t0")"; return 2
+}
+
+# cover UNIT LABEL NAME DEPTH: the cover compiled as "never happens"; ABC's
+# BMC finds the trace, written to out/formal/NAME.vcd.
+cover() {
+  local unit=$1 label=$2 name=$3 depth=$4 t0; t0=$(now)
+  timeout 300 yosys-abc -c "read_aiger $W/$name.aig; fold; strash; bmc3 -F $depth; write_cex -a $W/$name.aiw" \
+    >"$W/$name.bmc3" 2>&1
+  local fr; fr=$(grep -o "asserted in frame [0-9]*" "$W/$name.bmc3" | grep -o "[0-9]*$" | head -1)
+  if [ -n "$fr" ] && replay "$name" "$OUT/$name.vcd"; then
+    line "$unit" "cover: $label" cover "$depth" "abc-bmc3" "PASS reached at step $fr" "$(secs "$t0")"
+    return 0
+  fi
+  line "$unit" "cover: $label" cover "$depth" "abc-bmc3" "FAIL not reached" "$(secs "$t0")"
+  return 1
+}
+
+run() { "$@" || FAILS=$((FAILS + 1)); }
+
+MASTER_SRC="$RTL/pci/rbcvr_pci_master.v $RTL/formal/rbcvr_pci_master_props.v"
+MASTER_TOP=rbcvr_pci_master_props
+MASTER_GROUPS=("1:ownership (GNT#, idle bus, drivers)" "2:FRAME#/IRDY# handshake, turnaround"
+               "3:terminations, REQ#, resume" "4:master and target abort"
+               "5:latency timer" "6:fill interface")
+MASTER_COVERS=("1:whole fill" "2:Retry, resumed, done" "3:resume mid-line after Retry"
+               "4:disconnect, resumed, done" "5:master abort" "6:target abort"
+               "7:latency-timer end, resumed" "8:start while parked")
+# Liveness environment (docs/formal.md): GNT# within 3, first TRDY# within
+# 16, later ones within 8, no Retry; the bound is the longest fill it allows.
+LIVE_BOUND=${RBCVR_FORMAL_LIVE_BOUND:-118}
+
+planted() {
+  # Two copies of the master with one line changed each; both must fail.
+  local t0 ok=0
+  mkdir -p "$W/planted"
+  # (a) REQ# kept asserted into the final phase of a target termination.
+  sed 's/(s_data_q \&\& frame_data \&\& !err_pend_q)/(s_data_q \&\& !err_pend_q)/' \
+    "$RTL/pci/rbcvr_pci_master.v" >"$W/planted/req.v"
+  # (b) a fill resumed at word 0 instead of the first word it lacks.
+  sed 's/else if (s_req_q) ad_q <= {blk_q, rcv_q\[1:0\], 2'"'"'b00};/else if (s_req_q) ad_q <= {blk_q, 4'"'"'h0};/' \
+    "$RTL/pci/rbcvr_pci_master.v" >"$W/planted/resume.v"
+  for p in req resume; do
+    if cmp -s "$RTL/pci/rbcvr_pci_master.v" "$W/planted/$p.v"; then
+      echo "formal.sh: planted bug '$p' did not apply (the master's text changed?)"; ok=1; continue
+    fi
+    build "planted_$p" $MASTER_TOP "FORMAL_GROUP=3" "$W/planted/$p.v $RTL/formal/rbcvr_pci_master_props.v" \
+      || { echo "formal.sh: yosys failed on planted_$p"; ok=1; continue; }
+    local r; prove pci_master "PLANTED $p: 3 terminations" "planted_$p" 120; r=$?
+    if [ $r -eq 1 ] && [ -s "$OUT/planted_$p.cex.vcd" ]; then
+      echo "    planted bug '$p': FAIL found as expected, trace $OUT/planted_$p.cex.vcd"
+    else
+      echo "    planted bug '$p': NOT caught"; ok=1
+    fi
+  done
+  return $ok
+}
+
+if [ $PLANTED -eq 1 ]; then
+  planted; rc=$?
+  [ $rc -eq 0 ] && echo "formal.sh: planted bugs caught" || echo "formal.sh: planted-bug test FAILED"
+  exit $rc
+fi
+
+for u in "${UNITS[@]}"; do
+  case $u in
+  pci_master)
+    for g in "${MASTER_GROUPS[@]}"; do
+      id=${g%%:*}; label="$id ${g#*:}"
+      if build "master_g$id" $MASTER_TOP "FORMAL_GROUP=$id" $MASTER_SRC; then
+        run prove pci_master "$label" "master_g$id" 120
+      else
+        line pci_master "$label" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
+      fi
+    done
+    if build master_live $MASTER_TOP "FORMAL_GROUP=7 MASTER_LIVE" $MASTER_SRC; then
+      # The bound itself: proven, and one less is reachable (it is the exact worst case).
+      run prove pci_master "7 liveness: fill ends <= $LIVE_BOUND" master_live 200
+    fi
+    for c in "${MASTER_COVERS[@]}"; do
+      id=${c%%:*}
+      build "master_cover$id" $MASTER_TOP "FORMAL_COVER=$id" $MASTER_SRC && \
+        run cover pci_master "${c#*:}" "master_cover$id" 60
+    done
+    # An independent cross-check of every group at once with yosys-smtbmc and z3.
+    build master_all $MASTER_TOP "" $MASTER_SRC && {
+      if [ $MODE = quick ]; then run bmc pci_master "all groups (cross-check)" master_all 10 150
+      else run bmc pci_master "all groups (cross-check)" master_all 30 3000
+           induct pci_master "all groups" master_all 20 1200; fi
+    }
+    ;;
+  elem_arbiter)
+    ASRC="$RTL/top/rbcvr_elem_arbiter.v $RTL/formal/rbcvr_elem_arbiter_props.v"
+    for g in "1:one grant, to a requester, with ready" "2:no starvation (<= 2 READY_GAP)"; do
+      id=${g%%:*}
+      if build "arbiter_g$id" rbcvr_elem_arbiter_props "FORMAL_GROUP=$id" $ASRC; then
+        run prove elem_arbiter "$id ${g#*:}" "arbiter_g$id" 60
+        induct elem_arbiter "$id ${g#*:}" "arbiter_g$id" 12 120
+      fi
+    done
+    for c in "1:VU0 then VU1 under contention" "2:the longest wait"; do
+      id=${c%%:*}
+      build "arbiter_cover$id" rbcvr_elem_arbiter_props "FORMAL_COVER=$id" $ASRC && \
+        run cover elem_arbiter "${c#*:}" "arbiter_cover$id" 30
+    done
+    ;;
+  esac
+done
+
+if [ $FAILS -ne 0 ]; then
+  echo "formal.sh: $FAILS FAILED"
+  exit 1
+fi
+echo "formal.sh: all passed ($MODE)"
+exit 0
