@@ -60,7 +60,10 @@ build() {
   local d=""
   for x in $defs; do d="$d -D$x"; done
   cat >"$W/$name.ys" <<EOF
-read_verilog -formal $d $*
+read_verilog -formal -noautowire $d $*
+hierarchy -top $top
+proc
+setattr -set keep 1 w:*
 prep -top $top
 async2sync
 dffunmap
@@ -94,7 +97,9 @@ replay() {
 # Returns 0 proven, 1 failed, 2 undecided.
 prove() {
   local unit=$1 group=$2 name=$3 tl=$4 t0; t0=$(now)
-  timeout $((tl + 30)) yosys-abc -c "read_aiger $W/$name.aig; fold; strash; pdr -T $tl; write_cex -a $W/$name.aiw" \
+  # scorr merges the registers the wrapper and the unit share in meaning
+  # (the latency timers, the word counters), which PDR alone finds slowly.
+  timeout $((tl + 30)) yosys-abc -c "read_aiger $W/$name.aig; fold; strash; scorr; dc2; pdr -T $tl" \
     >"$W/$name.pdr" 2>&1
   if grep -q "Property proved" "$W/$name.pdr"; then
     line "$unit" "$group" proof inf "abc-pdr" "PASS proven (unbounded)" "$(secs "$t0")"
@@ -102,6 +107,9 @@ prove() {
   fi
   local fr; fr=$(grep -o "asserted in frame [0-9]*" "$W/$name.pdr" | grep -o "[0-9]*$" | head -1)
   if [ -n "$fr" ]; then
+    # The trace again on the unreduced design, so that it replays on it.
+    timeout 300 yosys-abc -c "read_aiger $W/$name.aig; fold; strash; bmc3 -F $((fr + 3)); write_cex -a $W/$name.aiw" \
+      >"$W/$name.bmc3" 2>&1
     local vcd=$OUT/$name.cex.vcd
     replay "$name" "$vcd" || vcd="(replay failed: $W/$name.replay)"
     line "$unit" "$group" proof inf "abc-pdr" "FAIL cex at step $fr" "$(secs "$t0")"
@@ -163,9 +171,14 @@ MASTER_GROUPS=("1:ownership (GNT#, idle bus, drivers)" "2:FRAME#/IRDY# handshake
 MASTER_COVERS=("1:whole fill" "2:Retry, resumed, done" "3:resume mid-line after Retry"
                "4:disconnect, resumed, done" "5:master abort" "6:target abort"
                "7:latency-timer end, resumed" "8:start while parked")
-# Liveness environment (docs/formal.md): GNT# within 3, first TRDY# within
-# 16, later ones within 8, no Retry; the bound is the longest fill it allows.
-LIVE_BOUND=${RBCVR_FORMAL_LIVE_BOUND:-118}
+# Liveness environments (docs/formal.md): GNT# within G clocks of REQ#, the
+# first TRDY#/STOP# by A + T1, later ones within T2, no Retry.  The bound is
+# the longest fill they allow, 1 + 4 (G + 1 + T1) + 3 (T2 + 3) + 1 (one word a
+# transaction, each ended by a disconnect T2 after its word); the cover shows
+# it is reached, so it is exact.  --quick: G 2, T1 4, T2 2; --all also the
+# PCI limits G 3, T1 16, T2 8.
+live_bound() { echo $((1 + 4 * ($1 + 1 + $2) + 3 * ($3 + 3) + 1)); }
+LIVE_SETS=("2 4 2")
 
 planted() {
   # Two copies of the master with one line changed each; both must fail.
@@ -210,10 +223,18 @@ for u in "${UNITS[@]}"; do
         line pci_master "$label" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
       fi
     done
-    if build master_live $MASTER_TOP "FORMAL_GROUP=7 MASTER_LIVE" $MASTER_SRC; then
-      # The bound itself: proven, and one less is reachable (it is the exact worst case).
-      run prove pci_master "7 liveness: fill ends <= $LIVE_BOUND" master_live 200
-    fi
+    [ $MODE = all ] && LIVE_SETS+=("3 16 8")
+    for ls in "${LIVE_SETS[@]}"; do
+      set -- $ls
+      b=$(live_bound "$1" "$2" "$3")
+      ldefs="MASTER_LIVE MASTER_LIVE_GNT=$1 MASTER_LIVE_T1=$2 MASTER_LIVE_T2=$3 MASTER_LIVE_BOUND=$b"
+      tag="g$1_t$2_t$3"
+      if build "master_live_$tag" $MASTER_TOP "FORMAL_GROUP=7 $ldefs" $MASTER_SRC; then
+        run prove pci_master "7 fill ends <= $b (G $1, T1 $2, T2 $3)" "master_live_$tag" 1500
+      fi
+      build "master_cover_live_$tag" $MASTER_TOP "FORMAL_COVER=9 $ldefs" $MASTER_SRC && \
+        run cover pci_master "a fill of $b clocks (G $1,T1 $2,T2 $3)" "master_cover_live_$tag" $((b + 4))
+    done
     for c in "${MASTER_COVERS[@]}"; do
       id=${c%%:*}
       build "master_cover$id" $MASTER_TOP "FORMAL_COVER=$id" $MASTER_SRC && \
@@ -222,8 +243,8 @@ for u in "${UNITS[@]}"; do
     # An independent cross-check of every group at once with yosys-smtbmc and z3.
     build master_all $MASTER_TOP "" $MASTER_SRC && {
       if [ $MODE = quick ]; then run bmc pci_master "all groups (cross-check)" master_all 10 150
-      else run bmc pci_master "all groups (cross-check)" master_all 30 3000
-           induct pci_master "all groups" master_all 20 1200; fi
+      else run bmc pci_master "all groups (cross-check)" master_all 30 1500
+           induct pci_master "all groups" master_all 20 600; fi
     }
     ;;
   elem_arbiter)

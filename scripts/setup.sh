@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   verilator yosys gtkwave
+  z3 boolector
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev
   libglm-dev libnifti2-dev zlib1g-dev libstb-dev libcli11-dev nlohmann-json3-dev

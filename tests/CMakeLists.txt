@@ -39,3 +39,5 @@ endif()
 # The same commands on two MPI ranks (registered only with MPI and mpirun).
 add_subdirectory(scale)
 add_subdirectory(docs)
+# Formal proofs of the PCI master and the element arbiter (scripts/formal.sh).
+add_subdirectory(formal)

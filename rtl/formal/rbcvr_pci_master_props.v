@@ -22,7 +22,7 @@ module rbcvr_pci_master_props #(
   parameter integer LIVE_GNT   = 3,   // GNT# at the latest this many clocks after REQ#
   parameter integer LIVE_T1    = 16,  // first TRDY#/STOP# at the latest A + LIVE_T1
   parameter integer LIVE_T2    = 8,   // later ones within LIVE_T2 of the previous
-  parameter integer LIVE_BOUND = 40   // clocks from fill_req to fill_done/fill_err
+  parameter integer LIVE_BOUND = 89   // clocks from fill_req to fill_done/fill_err
 ) (
   input wire        clk,
   input wire [31:0] ad_t,         // AD as a target or another master drives it
@@ -101,14 +101,14 @@ module rbcvr_pci_master_props #(
 
   reg        p_frame_oe = 1'b0;   // frame_oe_o last clock
   reg        tx_q = 1'b0;         // in the master's data phases (address phase + 1 .. final phase)
-  reg [8:0]  t_cnt = 9'd0;        // clocks since the address phase (saturating)
+  reg [4:0]  t_cnt = 5'd0;        // clocks since the address phase (saturating at 31)
   reg [3:0]  t_wait = 4'd0;       // clocks since the last completed phase (saturating)
   reg        t_dseen = 1'b0;      // DEVSEL# was asserted in this transaction
   reg        t_anyc = 1'b0;       // a data phase has completed in this transaction
   reg        t_anyx = 1'b0;       // a word has been transferred in this transaction
   reg        t_stop_q = 1'b0;     // STOP# was asserted last clock and the transaction goes on
   reg        t_ta_q = 1'b0;       // a target abort is under way
-  reg [7:0]  t_lat = 8'd0;        // the latency timer value taken at the address phase
+  reg [7:0]  t_lat = 8'd0;        // latency timer: clocks left until it expires (loaded at the address phase)
   reg        fin_q = 1'b0, fin_qq = 1'b0;  // the final phase completed 1, 2 clocks ago
   reg        stopfin_q = 1'b0;    // ... and it was a target termination (STOP#)
 
@@ -116,23 +116,24 @@ module rbcvr_pci_master_props #(
   wire compl = tx_q && irdy_a && (trdy || stop);          // a data phase completes
   wire fin = compl && !frame_a;                           // the final one
   wire xfer = tx_q && irdy_a && trdy && dev;              // a word is read
-  wire mab_ok = tx_q && t_cnt >= 9'd4 && !t_dseen && !dev;// no DEVSEL# for 4 clocks
-  wire mab_ev = tx_q && t_cnt == 9'd4 && !t_dseen && !dev;
+  wire mab_ok = tx_q && t_cnt >= 5'd4 && !t_dseen && !dev;// no DEVSEL# for 4 clocks
+  wire mab_ev = tx_q && t_cnt == 5'd4 && !t_dseen && !dev;
   wire ta_ev = tx_q && stop && !dev && t_dseen && !t_ta_q;
   wire mab_fin = mab_ok && !frame_a;                      // ... and FRAME# is deasserted: the last clock
-  wire expired = t_cnt >= {1'b0, t_lat};
+  // Expired from A + LT on (t_lat is LT - k at A + k, stopping at 0).
+  wire expired = t_lat == 8'd0;
 
   always @(posedge clk) begin
     p_frame_oe <= frame_oe_o;
     tx_q <= ap || (tx_q && !fin && !mab_fin);
-    t_cnt <= ap ? 9'd1 : (t_cnt != 9'h1FF ? t_cnt + 9'd1 : t_cnt);
+    t_cnt <= ap ? 5'd1 : (t_cnt != 5'h1F ? t_cnt + 5'd1 : t_cnt);
     t_wait <= (ap || compl) ? 4'd1 : (t_wait != 4'hF ? t_wait + 4'd1 : t_wait);
     t_dseen <= !ap && (t_dseen || (tx_q && dev));
     t_anyc <= !ap && (t_anyc || compl);
     t_anyx <= !ap && (t_anyx || xfer);
     t_stop_q <= tx_q && stop && !fin;
     t_ta_q <= !ap && tx_q && !fin && (t_ta_q || ta_ev);
-    if (ap) t_lat <= lat_timer_i;
+    t_lat <= ap ? (lat_timer_i != 8'd0 ? lat_timer_i - 8'd1 : 8'd0) : (t_lat != 8'd0 ? t_lat - 8'd1 : 8'd0);
     fin_q <= fin || mab_fin;
     fin_qq <= fin_q;
     stopfin_q <= fin && stop;
@@ -189,14 +190,14 @@ module rbcvr_pci_master_props #(
     if (!tx_q && !f_busy) assume(!trdy && !stop && !dev);
     if (tx_q) begin
       assume(!trdy || dev);                          // TRDY# only with DEVSEL#
-      assume(t_cnt != 9'd1 || !trdy);                // read turnaround: no TRDY# at A + 1
+      assume(t_cnt != 5'd1 || !trdy);                // read turnaround: no TRDY# at A + 1
       assume(!stop || dev || t_dseen);               // STOP# alone only after a claim (target abort)
       if (t_dseen && !dev) assume(stop && !trdy);    // DEVSEL# dropped: target abort
       if (t_ta_q) assume(stop && !dev);              // ... which lasts to the end
       if (t_stop_q) assume(stop && !trdy);           // STOP# held, no more data after it
-      if (!t_dseen && t_cnt >= 9'd5) assume(!dev);   // no claim after A + 4
+      if (!t_dseen && t_cnt >= 5'd5) assume(!dev);   // no claim after A + 4
       // Target latency: the first phase by A + 16, later ones within 8.
-      if ((t_dseen || dev) && !t_anyc && t_cnt >= 9'd16) assume(trdy || stop);
+      if ((t_dseen || dev) && !t_anyc && t_cnt >= 5'd16) assume(trdy || stop);
       if (t_anyc && t_wait >= 4'd8) assume(trdy || stop);
     end
   end
@@ -209,18 +210,39 @@ module rbcvr_pci_master_props #(
     fw_q <= (fill_req_i && !fill_end) ? (fw_q != 8'hFF ? fw_q + 8'd1 : fw_q) : 8'd0;
   end
 `ifdef MASTER_LIVE
+  // The environment's numbers may be set from the command line.
+`ifdef MASTER_LIVE_GNT
+  localparam integer L_GNT = `MASTER_LIVE_GNT;
+`else
+  localparam integer L_GNT = LIVE_GNT;
+`endif
+`ifdef MASTER_LIVE_T1
+  localparam integer L_T1 = `MASTER_LIVE_T1;
+`else
+  localparam integer L_T1 = LIVE_T1;
+`endif
+`ifdef MASTER_LIVE_T2
+  localparam integer L_T2 = `MASTER_LIVE_T2;
+`else
+  localparam integer L_T2 = LIVE_T2;
+`endif
   always @(*) begin
     assume(!f_go);
     assume(bm_en_i);
-    if (r_wait >= LIVE_GNT) assume(gnt);
+    if (r_wait >= L_GNT) assume(gnt);
     if (tx_q) begin
-      if ((t_dseen || dev) && !t_anyc && t_cnt >= LIVE_T1) assume(trdy || stop);
-      if (t_anyc && t_wait >= LIVE_T2) assume(trdy || stop);
+      if ((t_dseen || dev) && !t_anyc && t_cnt >= L_T1) assume(trdy || stop);
+      if (t_anyc && t_wait >= L_T2) assume(trdy || stop);
       if (stop && dev) assume(trdy || t_anyx);      // no Retry
     end
   end
+`ifdef MASTER_LIVE_BOUND
+  localparam integer BOUND = `MASTER_LIVE_BOUND;
+`else
+  localparam integer BOUND = LIVE_BOUND;
+`endif
 `ifndef FORMAL_COVER
-  always @(*) if (past_q) assert(fw_q <= LIVE_BOUND);
+  always @(*) if (past_q) assert(fw_q <= BOUND);
 `endif
 `endif
 
@@ -276,7 +298,7 @@ module rbcvr_pci_master_props #(
     // 4. Aborts: FRAME# deasserted by A + 5 without DEVSEL#; no new
     // address phase and no word after an abort in the same fill.
     if (g_abt) begin
-      if (tx_q && t_cnt == 9'd5 && !t_dseen) assert(frame_n_o);
+      if (tx_q && t_cnt == 5'd5 && !t_dseen) assert(frame_n_o);
       if (ap) assert(!ab_q);
       if (fill_valid_o) assert(!ab_q);
     end
@@ -321,7 +343,7 @@ module rbcvr_pci_master_props #(
     if (g_abt) begin
       // Master abort over by A + 6; fill_err_o in the clock after an abort,
       // and only then.
-      if ($past(tx_q && t_cnt == 9'd5 && !t_dseen)) assert(irdy_n_o);
+      if ($past(tx_q && t_cnt == 5'd5 && !t_dseen)) assert(irdy_n_o);
       assert(fill_err_o == $past(mab_ev || ta_ev));
     end
     if (g_lat) begin
@@ -336,8 +358,8 @@ module rbcvr_pci_master_props #(
   // ---- Covers -------------------------------------------------------------------
   reg c_retry = 1'b0, c_split = 1'b0, c_mab = 1'b0, c_tab = 1'b0, c_disc = 1'b0;
   always @(posedge clk) begin
-    c_retry <= !fill_end && (c_retry || (fin && stop && !t_anyx && dev));
-    c_disc <= !fill_end && (c_disc || (fin && stop && t_anyx && dev));
+    c_retry <= !fill_end && (c_retry || (fin && stop && !trdy && !t_anyx && dev));
+    c_disc <= !fill_end && (c_disc || (fin && stop && (trdy || t_anyx) && dev));
     c_split <= !fill_end && (c_split || (fin && !stop && w_cnt + {2'b0, xfer} < 3'd4 && !mab_ok));
     c_mab <= !fill_end && (c_mab || mab_ev);
     c_tab <= !fill_end && (c_tab || ta_ev);
@@ -360,6 +382,9 @@ module rbcvr_pci_master_props #(
       `RBCVR_COVER(6, fill_err_o && c_tab)                // a target abort
       `RBCVR_COVER(7, fill_done_o && c_split)             // a latency-timer end, resumed, done
       `RBCVR_COVER(8, ap && $past(req_n_o))               // a start while parked (no REQ#)
+`ifdef MASTER_LIVE
+      `RBCVR_COVER(9, fill_end && fw_q == BOUND)          // the liveness bound is reached (it is exact)
+`endif
     end
   end
 `undef RBCVR_COVER

@@ -1,0 +1,22 @@
+# Formal proofs (scripts/formal.sh, docs/formal.md): the PCI master's protocol
+# rules and the element arbiter, with Yosys, ABC and yosys-smtbmc + z3.  The
+# script exits 77 when a tool is missing, which ctest reports as skipped.
+find_program(RBCVR_FORMAL_BASH NAMES bash)
+if(NOT RBCVR_FORMAL_BASH)
+  message(STATUS "tests/formal: bash not found, formal tests not registered")
+  return()
+endif()
+set(RBCVR_FORMAL_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/formal.sh)
+
+# Every proof and cover of the quick set (the CI budget: under 3 minutes).
+add_test(NAME formal_quick
+  COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
+          ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --quick)
+set_tests_properties(formal_quick PROPERTIES LABELS formal TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# Planted bugs: copies of the master with one line changed must fail their
+# proof with a counterexample trace (the script checks both).
+add_test(NAME formal_planted
+  COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
+          ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --planted)
+set_tests_properties(formal_planted PROPERTIES LABELS formal TIMEOUT 600 SKIP_RETURN_CODE 77)
