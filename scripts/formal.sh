@@ -4,7 +4,7 @@
 #
 #   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
 #
-# UNIT: pci_master, elem_arbiter (default: both).  --quick (default) fits the
+# UNIT: pci_master, elem_arbiter, pci_parity (default: all three).  --quick (default) fits the
 # CI budget; --all adds the z3 cross-checks at greater depth and k-induction.
 # --planted runs only the planted-bug test: a copy of the master with one line
 # changed must FAIL with a counterexample trace.
@@ -25,11 +25,11 @@ for a in "$@"; do
     --all) MODE=all ;;
     --planted) PLANTED=1 ;;
     -h|--help) sed -n 2,15p "$0"; exit 0 ;;
-    pci_master|elem_arbiter) UNITS+=("$a") ;;
+    pci_master|elem_arbiter|pci_parity) UNITS+=("$a") ;;
     *) echo "formal.sh: unknown argument '$a'" >&2; exit 2 ;;
   esac
 done
-[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter)
+[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter pci_parity)
 
 missing=()
 for t in yosys yosys-smtbmc yosys-abc z3 timeout; do
@@ -261,6 +261,15 @@ for u in "${UNITS[@]}"; do
       build "arbiter_cover$id" rbcvr_elem_arbiter_props "FORMAL_COVER=$id" $ASRC && \
         run cover elem_arbiter "${c#*:}" "arbiter_cover$id" 30
     done
+    ;;
+  pci_parity)
+    PSRC="$RTL/pci/rbcvr_pci_parity.v $RTL/formal/rbcvr_pci_parity_props.v"
+    if build parity rbcvr_pci_parity_props "" $PSRC; then
+      run prove pci_parity "PAR a clock after AD, PERR#" parity 60
+      induct pci_parity "PAR a clock after AD, PERR#" parity 4 120
+    fi
+    build parity_cover1 rbcvr_pci_parity_props "FORMAL_COVER=1" $PSRC && \
+      run cover pci_parity "PERR# for a fill word" parity_cover1 10
     ;;
   esac
 done
