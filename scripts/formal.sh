@@ -4,7 +4,7 @@
 #
 #   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
 #
-# UNIT: pci_master, elem_arbiter, pci_parity (default: all three).  --quick (default) fits the
+# UNIT: pci_master, elem_arbiter, pci_parity, pci_config (default: all).  --quick (default) fits the
 # CI budget; --all adds the z3 cross-checks at greater depth and k-induction.
 # --planted runs only the planted-bug test: a copy of the master with one line
 # changed must FAIL with a counterexample trace.
@@ -25,11 +25,11 @@ for a in "$@"; do
     --all) MODE=all ;;
     --planted) PLANTED=1 ;;
     -h|--help) sed -n 2,15p "$0"; exit 0 ;;
-    pci_master|elem_arbiter|pci_parity) UNITS+=("$a") ;;
+    pci_master|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
     *) echo "formal.sh: unknown argument '$a'" >&2; exit 2 ;;
   esac
 done
-[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter pci_parity)
+[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter pci_parity pci_config)
 
 missing=()
 for t in yosys yosys-smtbmc yosys-abc z3 timeout; do
@@ -287,6 +287,15 @@ for u in "${UNITS[@]}"; do
     fi
     build parity_cover1 rbcvr_pci_parity_props "FORMAL_COVER=1" $PSRC && \
       run cover pci_parity "PERR# for a fill word" parity_cover1 10
+    ;;
+  pci_config)
+    CSRC="$RTL/pci/rbcvr_pci_config.v $RTL/formal/rbcvr_pci_config_props.v"
+    if build config rbcvr_pci_config_props "" $CSRC; then
+      run prove pci_config "read-only fields, BAR0 sizing, RW1C" config 60
+      induct pci_config "read-only fields, BAR0 sizing, RW1C" config 4 120
+    fi
+    build config_cover1 rbcvr_pci_config_props "FORMAL_COVER=1" $CSRC && \
+      run cover pci_config "BAR0 sized" config_cover1 10
     ;;
   esac
 done
