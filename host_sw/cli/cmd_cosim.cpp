@@ -28,7 +28,8 @@ struct CosimArgs {
   std::string dir, scene, out, trace, card = "board";
   int vus = 2, threads = 0, host_latency_timer = 0;
   uint32_t seed = 0;
-  bool faults = false, lockstep = false, quiet = false, hit_under_miss = false, poll = false;
+  bool faults = false, lockstep = false, quiet = false, hit_under_miss = false, poll = false,
+       fill_queue = false;
 };
 
 // How many rays differ from `want` (results.bin's fields), and the first.
@@ -88,6 +89,7 @@ int run_cosim(const CosimArgs& a) {
     bo.seed = a.seed;
     bo.faults = a.faults;
     bo.hit_under_miss = a.hit_under_miss;
+    bo.fill_queue = a.fill_queue;
     bo.poll = a.poll;
     bo.host_latency_timer = a.host_latency_timer;
     bo.trace_path = a.trace;
@@ -106,7 +108,7 @@ int run_cosim(const CosimArgs& a) {
     const std::string host_lt =
         a.host_latency_timer ? ", latency timer " + std::to_string(a.host_latency_timer) : std::string();
     std::printf("rtl %s, %d VU%s%s, host %s%s: %zu rays, %llu raypoints\n", a.card.c_str(), a.vus,
-                a.vus > 1 ? "s" : "", a.vus > 1 && a.hit_under_miss ? ", hit-under-miss cache" : "",
+                a.vus > 1 ? "s" : "", a.vus > 1 && a.hit_under_miss ? ", hit-under-miss cache" : a.fill_queue ? ", fill queue" : "",
                 a.poll ? "polling STATUS" : "on INTA#", host_lt.c_str(), tv.rays.size(),
                 static_cast<unsigned long long>(st.raypoints));
     std::printf("clocks %llu = %.3f ms at 33 MHz; fetches %llu, hits %llu, misses %llu, hit ratio %.1f%%\n",
@@ -181,6 +183,9 @@ const Registration reg(
       sub.add_flag("--hit-under-miss", a->hit_under_miss,
                    "with --card k1: its cache controller serves the other VU's hits while a fill is on the bus "
                    "(default: one request at a time, as the paper's); the board's cache device has it built in");
+      sub.add_flag("--fill-queue", a->fill_queue,
+                   "the board's cache device with the fill queue (a second miss's fill follows the first on the "
+                   "bus at once; 16-bit tags, so an MDRP write sweeps the cache); two VUs");
       sub.add_flag("--poll", a->poll, "the host polls STATUS instead of waiting for the card's INTA#");
       sub.add_option("--host-latency-timer", a->host_latency_timer,
                      "the host CPU's PCI latency timer in clocks: once it has run out and GNT# is gone, the host "

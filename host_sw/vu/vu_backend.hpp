@@ -40,6 +40,7 @@ struct BackendOptions {
   bool poll = false;           // the host polls STATUS instead of waiting for the card's INTA#
   int host_latency_timer = 0;  // the host CPU's PCI latency timer in clocks (0: 255, or 16 with faults)
   bool hit_under_miss = false;  // the k1 card's cache controller serves hits during a fill
+  bool fill_queue = false;      // the board's cache device queues a second fill (16-bit tags)
   // Called now and then during a long run: clocks so far, rays back, rays in all.
   std::function<void(uint64_t clocks, size_t rays_done, size_t rays_total)> progress;
 };

@@ -26,6 +26,7 @@ class RtlSystemBackend : public VuBackend {
     opt_.interrupts = !o.poll;
     opt_.host_latency_timer = o.host_latency_timer;
     opt_.hit_under_miss = o.hit_under_miss;
+    opt_.fill_queue = o.fill_queue;
     if (o.progress) {
       opt_.progress_every = 1u << 22;
       opt_.progress = [f = o.progress](const sim::RtlProgress& p) { f(p.clocks, p.rays_done, p.rays_total); };

@@ -10,6 +10,7 @@
 
 #include "Vrbcvr_board.h"
 #include "Vrbcvr_board1.h"
+#include "Vrbcvr_board_fq.h"
 #include "Vrbcvr_top.h"
 #include "Vrbcvr_top1.h"
 #include "Vrbcvr_top_hum.h"
@@ -17,6 +18,7 @@
 // eval a clock (verilated_harness.hpp).
 #include "Vrbcvr_board1___024root.h"
 #include "Vrbcvr_board___024root.h"
+#include "Vrbcvr_board_fq___024root.h"
 #include "Vrbcvr_top1___024root.h"
 #include "Vrbcvr_top___024root.h"
 #include "Vrbcvr_top_hum___024root.h"
@@ -250,8 +252,13 @@ struct RtlSystem::Impl {
       if (opt.hit_under_miss && opt.vus == 2)
         throw Error("rtl system: --hit-under-miss selects the k1 card's variant; the board's cache device has hit-under-miss "
               "built in (HitUnderMiss = 1, docs/rtl_cache.md)");
-      if (opt.vus == 1) card = std::make_unique<VerilatedCard<Vrbcvr_board1>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
+      if (opt.fill_queue && opt.vus != 2)
+        throw Error("rtl system: the board with the fill queue is built with two VUs (a lone VU never has a second miss)");
+      if (opt.fill_queue) card = std::make_unique<VerilatedCard<Vrbcvr_board_fq>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
+      else if (opt.vus == 1) card = std::make_unique<VerilatedCard<Vrbcvr_board1>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
       else card = std::make_unique<VerilatedCard<Vrbcvr_board>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
+    } else if (opt.fill_queue) {
+      throw Error("rtl system: the fill queue is a configuration of the board's cache device, not of the k1 card");
     } else if (opt.vus == 1) {
       card = std::make_unique<VerilatedCard<Vrbcvr_top1>>(opt.seed, opt.trace_path, !opt.two_eval_clock);
     } else if (opt.hit_under_miss) {

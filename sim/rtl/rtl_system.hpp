@@ -94,6 +94,12 @@ struct RtlSystemOptions {
   // the bus (HIT_UNDER_MISS = 1, Vrbcvr_top_hum). With one VU both are the same.
   // The board's cache device has hit-under-miss built in (HitUnderMiss = 1).
   bool hit_under_miss = false;
+  // The board only, two VUs: its cache device with the fill queue and
+  // 16-bit tags (Vrbcvr_board_fq; docs/rtl_cache.md "Fill queue"): a second
+  // miss is decided under a fill and its fill follows the first on the bus
+  // at once. The tags are exact for one MDRP, so an MDRP write sweeps the
+  // cache: valid flags do not survive an MDRP change as the paper's do.
+  bool fill_queue = false;
   // Non-zero: the card's registers start from Verilator's randReset(2) with
   // this seed and the cache SRAM powers up random; with faults, also the
   // seed of the bus models' random faults. 0: registers start at 0.

@@ -81,8 +81,8 @@ double ms(uint64_t clocks) { return double(clocks) * kPciClockNs * 1e-6; }
 // One frame through the RTL system from a cold cache. Args: frame, VUs,
 // poll_gap_max (0: the host waits for INTA#, no polling), the host's latency timer (0: 255), host memory's initial
 // latency (8: the paper's 450 ns line fill), hit-under-miss (1) or the
-// simple cache controller (0), the card: the board (0) or the k+1 study
-// card (1; the only one with hit-under-miss).
+// simple cache controller (0), the card: the board (0), the k+1 study card
+// (1; the only one with hit-under-miss) or the board with the fill queue (2).
 void BM_RtlSystem(benchmark::State& state) {
   const Frame* f = get_frame(kFrames[state.range(0)]);
   if (!f) return state.SkipWithError("ch2 not installed");
@@ -94,11 +94,12 @@ void BM_RtlSystem(benchmark::State& state) {
   opt.host_latency_timer = int(state.range(3));
   opt.memory_first_trdy = int(state.range(4));
   opt.hit_under_miss = state.range(5) != 0;
-  opt.card = state.range(6) != 0 ? sim::RtlCard::kK1 : sim::RtlCard::kBoard;
+  opt.card = state.range(6) == 1 ? sim::RtlCard::kK1 : sim::RtlCard::kBoard;
+  opt.fill_queue = state.range(6) == 2;
   state.SetLabel(std::string(sim::rtl_card_name(opt.card)) + " " + kFrames[state.range(0)] +
                  (vus == 1 ? " 1 VU" : " 2 VUs") +
                  (vus == 2 && opt.hit_under_miss ? " hit-under-miss" : "") +
-                 (opt.interrupts ? "" : " polling") +
+                 (opt.fill_queue ? " fill queue" : "") + (opt.interrupts ? "" : " polling") +
                  (opt.host_latency_timer ? " host LT " + std::to_string(opt.host_latency_timer) : ""));
   sim::RtlSystemStats st;
   double wall = 0, cpu = 0;
@@ -194,6 +195,8 @@ BENCHMARK(BM_RtlSystem)
     ->ArgsProduct({{1, 3, 0}, {1, 2}, {0}, {0}, {8}, {0}, {0}})
     // The board's bus knob: the host's latency timer cuts its ray bursts for a fill.
     ->ArgsProduct({{1, 3}, {2}, {0}, {2, 4, 8, 16}, {8}, {0}, {0}})
+    // The board with the fill queue in its cache device, alone and with a short host latency timer.
+    ->ArgsProduct({{1, 3, 0}, {2}, {0}, {0, 4}, {8}, {0}, {2}})
     // The k+1 study card, as docs/rtl.md measured it before the board.
     ->ArgsProduct({{0, 1}, {1, 2}, {0}, {0}, {8}, {0}, {1}})
     ->Args({0, 2, 0, 0, 8, 1, 1})

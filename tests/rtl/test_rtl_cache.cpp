@@ -603,7 +603,7 @@ TEST(RtlCacheHitUnderMiss, TwoRandomStreamsEqualTheModelInAcceptanceOrder) {
 // The whole card: every lookup the controller decided in real frames, fed
 // to the model in the same order, gives the same hits.
 TEST(RtlCache, CardLookupsEqualTheModelOverFrames) {
-  for (int config : {1, 2, 3}) {
+  for (int config : test::kCardConfigs) {
     sim::RtlSystemOptions opt = test::card_options(config);
     opt.record_lookups = true;
     sim::RtlSystem sys(opt);
@@ -619,6 +619,9 @@ TEST(RtlCache, CardLookupsEqualTheModelOverFrames) {
         model->invalidate();
         first = false;
       }
+      // The fill queue's 16-bit tags are exact for one MDRP: each frame's
+      // MDRP write sweeps the cache, so the model starts every frame cold.
+      if (opt.fill_queue) model->invalidate();
       sys.clear_lookups();
       std::vector<RayResult> got;
       const sim::RtlSystemStats st = sys.run_frame(weight_table().data(), tv.frame, tv.rays, got);

@@ -42,7 +42,8 @@ Frame load_frame(const std::string& name, bool strip_skips) {
 }
 
 // Card configurations (tests/rtl/card_configs.hpp): the board with 1 and 2
-// VUs, the k+1 card with 2 VUs and hit-under-miss (3).
+// VUs, the k+1 card with 2 VUs and hit-under-miss (3), the board with the
+// fill queue (4).
 class RtlSystemVectors : public ::testing::TestWithParam<std::tuple<std::string, int, bool>> {};
 
 TEST_P(RtlSystemVectors, KnownAnswers) {
@@ -85,7 +86,7 @@ TEST_P(RtlSystemVectors, KnownAnswers) {
 
 INSTANTIATE_TEST_SUITE_P(Frames, RtlSystemVectors,
                          ::testing::Combine(::testing::Values("surface", "mip", "mixed", "blend"),
-                                            ::testing::Values(1, 2, 3), ::testing::Bool()),
+                                            ::testing::ValuesIn(test::kCardConfigs), ::testing::Bool()),
                          [](const auto& info) {
                            const int c = std::get<1>(info.param);
                            return std::get<0>(info.param) + "_" + test::card_config_name(c) +
@@ -181,6 +182,31 @@ TEST(RtlSystem, FramesInARowKeepTheCacheAndGiveTheSameResults) {
   const sim::RtlSystemStats c = sys.run_frame(weight_table().data(), f.tv.frame, f.tv.rays, third);
   EXPECT_EQ(pack_results(third), f.results_bin);
   EXPECT_EQ(c.misses, a.misses);
+}
+
+// The board's cache device with the fill queue: a second VU's miss no longer
+// waits for the first fill's answer and its look-up again, so the same frame
+// (same answers, the same misses within a few) takes fewer clocks and leaves
+// the bus idle less; the line fills themselves cost the bus the same.
+TEST(RtlSystem, TheFillQueueGivesTheSameFrameInFewerClocks) {
+  const Frame f = load_frame("mixed", false);
+  sim::RtlSystemStats st[2];
+  for (int fq = 0; fq < 2; ++fq) {
+    sim::RtlSystemOptions opt;
+    opt.fill_queue = fq == 1;
+    sim::RtlSystem sys(opt);
+    sys.load_volume(f.img);
+    std::vector<RayResult> got;
+    st[fq] = sys.run_frame(weight_table().data(), f.tv.frame, f.tv.rays, got);
+    ASSERT_TRUE(st[fq].finished);
+    EXPECT_EQ(pack_results(got), f.results_bin) << (fq ? "fill queue" : "board");
+  }
+  EXPECT_LT(st[1].clocks, st[0].clocks);
+  EXPECT_LT(st[1].bus.idle, st[0].bus.idle);
+  EXPECT_NEAR(double(st[1].misses), double(st[0].misses), 0.02 * double(st[0].misses));
+  std::printf("mixed, 2 VUs: board %llu clocks, with the fill queue %llu (%.1f%% fewer)\n",
+              static_cast<unsigned long long>(st[0].clocks), static_cast<unsigned long long>(st[1].clocks),
+              100.0 * (1.0 - double(st[1].clocks) / double(st[0].clocks)));
 }
 
 // The host that waits for INTA# and the host that polls STATUS give the same

@@ -46,7 +46,7 @@ TEST(RtlSystemFaults, BusFaultsChangeNoResult) {
     clean = sys.run_frame(weight_table().data(), f.tv.frame, f.tv.rays, got);
   }
   uint64_t retries = 0, disconnects = 0, waits = 0, removals = 0;
-  for (int config : {1, 2, 3}) {
+  for (int config : test::kCardConfigs) {
     for (uint32_t seed : {1u, 2u, 3u}) {
       sim::RtlSystemOptions opt = test::card_options(config);
       opt.seed = seed + 10 * uint32_t(config);
