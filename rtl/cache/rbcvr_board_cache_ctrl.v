@@ -362,7 +362,7 @@ module rbcvr_board_cache_ctrl #(
   // (qnew_q in between, a clock with no lookup), so that q_q's next value
   // comes from registers, not from the tag compare.
   wire qfull = q_q || qnew_q;
-  wire fbusy = abusy || qfull;
+  wire fbusy = Fq ? abusy || qfull : abusy;
   // While it is, a lookup that misses (a second fill waits for the first) or
   // that lands on the line being filled (its tag is already the new block's,
   // its words are not all there yet, or it may still be cleared) is not
@@ -677,7 +677,7 @@ module rbcvr_board_cache_ctrl #(
         fsub_q  <= qfull ? qsub_q : sub;
         fvu_q   <= qfull ? qvu_q : vu_q;
       end
-      if (!q_q) begin
+      if (Fq && !q_q) begin
         qline_q <= tag_addr_q;
         qsub_q  <= sub;
         qvu_q   <= vu_q;
