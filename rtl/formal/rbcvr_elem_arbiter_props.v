@@ -91,11 +91,7 @@ module rbcvr_elem_arbiter_props #(
   // Covers: both asking at once, each served in turn.
   reg both_q = 1'b0;
   always @(posedge clk) both_q <= (req_valid_i == 2'b11 && req_ready_o[0]) || (both_q && !req_ready_o[1]);
-`ifdef FORMAL_COVER
-`define RBCVR_COVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
-`else
-`define RBCVR_COVER(n, c) cover(c);
-`endif
+`include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past_q) begin
       `RBCVR_COVER(1, both_q && req_ready_o[1])                      // VU0 then VU1 under contention

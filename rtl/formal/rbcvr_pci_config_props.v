@@ -93,11 +93,7 @@ module rbcvr_pci_config_props (
   end
 `endif
 
-`ifdef FORMAL_COVER
-`define RBCVR_COVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
-`else
-`define RBCVR_COVER(n, c) cover(c);
-`endif
+`include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past_q) begin
       `RBCVR_COVER(1, rd_num_i == 6'd4 && p_size)     // BAR0 sized

@@ -364,14 +364,8 @@ module rbcvr_pci_master_props #(
     c_mab <= !fill_end && (c_mab || mab_ev);
     c_tab <= !fill_end && (c_tab || ta_ev);
   end
-  // Each cover is a cover() for yosys-smtbmc -c, or, with FORMAL_COVER = n,
-  // the assertion that cover n never happens (its counterexample is the
-  // cover's trace: scripts/formal.sh searches for it with ABC's BMC).
-`ifdef FORMAL_COVER
-`define RBCVR_COVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
-`else
-`define RBCVR_COVER(n, c) cover(c);
-`endif
+  // Each cover: rbcvr_formal.vh.
+`include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past_q) begin
       `RBCVR_COVER(1, fill_done_o)                        // a whole fill

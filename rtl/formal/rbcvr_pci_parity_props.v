@@ -76,11 +76,7 @@ module rbcvr_pci_parity_props (
   end
 `endif
 
-`ifdef FORMAL_COVER
-`define RBCVR_COVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
-`else
-`define RBCVR_COVER(n, c) cover(c);
-`endif
+`include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past2_q) begin
       `RBCVR_COVER(1, !perr_n_o && perr_master_o)   // PERR# for a fill word
