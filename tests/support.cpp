@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "host_sw/preprocess/encoder.hpp"
-#include "sim/all_backends.hpp"
+#include "sim/rtl/all_backends.hpp"
 
 namespace rbcvr::test {
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -52,7 +53,7 @@ TEST(Table1, ViewsAndRelations) {
   ASSERT_EQ(t.sweep.size(), 4u);
   for (const auto* list : {&t.rows, &t.sweep})
     for (const ViewResult& v : *list) {
-      ASSERT_EQ(v.caches.size(), 4u) << v.name;
+      ASSERT_EQ(v.caches.size(), std::size(kAllCacheKinds)) << v.name;
       EXPECT_GT(v.rays, 0u) << v.name;
       EXPECT_GT(v.counts.raypoints, v.rays / 2) << v.name;
       EXPECT_EQ(v.counts.raypoints, v.counts.empty + v.counts.discarded + v.counts.below + v.counts.full);

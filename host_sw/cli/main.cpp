@@ -9,7 +9,7 @@
 #include "host_sw/cli/cosim_regress.hpp"
 #include "host_sw/common/error.hpp"
 #include "host_sw/scale/world.hpp"
-#include "sim/all_backends.hpp"
+#include "sim/rtl/all_backends.hpp"
 
 namespace rbcvr::cli {
 std::vector<Command>& commands() {

@@ -2,7 +2,7 @@
 // that links the Verilated models, it registers every back end, the RTL ones
 // included, before main(), so those suites name "rtl" and "rtl-vu" as the
 // others name "golden" and "hls".
-#include "sim/all_backends.hpp"
+#include "sim/rtl/all_backends.hpp"
 
 namespace rbcvr::test {
 

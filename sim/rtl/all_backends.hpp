@@ -2,7 +2,8 @@
 // golden (host_sw/vu), the HLS units and the clocked system model (sim/),
 // and, in a build that links the Verilated models (RBCVR_HAVE_RTL), the RTL
 // card and the RTL unit (sim/rtl). The CLI and every test suite call this,
-// so a new back end is registered in one place.
+// so a new back end is registered in one place. It lives in sim/rtl, the one
+// layer that may include all three.
 #pragma once
 #include "host_sw/vu/golden_backend.hpp"
 #include "sim/hls_backend.hpp"
