@@ -10,8 +10,8 @@
 # project's rule of one module a file, named after it; every directory holding
 # .v or .vh files is on the include and library path of both tools. Exit
 # status 0 only if every top passes both; the offending messages are printed.
-# The property wrappers in formal/ are no hardware: scripts/formal.sh reads
-# them (with FORMAL defined) and checks them, so the lint leaves them out.
+# The property wrappers in formal/ are linted as tops too (their properties
+# are under FORMAL, which scripts/formal.sh defines).
 set -u
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,12 +23,12 @@ if [ ! -d "$rtl" ]; then
   exit 2
 fi
 rtl=$(cd "$rtl" && pwd)
-mapfile -t files < <(find "$rtl" -name '*.v' -type f -not -path "$rtl/formal/*" | sort)
+mapfile -t files < <(find "$rtl" -name '*.v' -type f | sort)
 if [ "${#files[@]}" -eq 0 ]; then
   echo "lint_rtl: no .v files under $rtl" >&2
   exit 2
 fi
-mapfile -t dirs < <(find "$rtl" \( -name '*.v' -o -name '*.vh' \) -type f -not -path "$rtl/formal/*" -printf '%h\n' | sort -u)
+mapfile -t dirs < <(find "$rtl" \( -name '*.v' -o -name '*.vh' \) -type f -printf '%h\n' | sort -u)
 
 vl_paths=()
 ys_incs=""

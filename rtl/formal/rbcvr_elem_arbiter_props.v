@@ -8,6 +8,12 @@
 // whenever the controller is ready and someone asks, the multiplexed fields
 // are the granted unit's, and no unit waits longer than 2 * READY_GAP clocks.
 `default_nettype none
+// Lint: the ports and parameters are read only by the properties (under
+// FORMAL), and some outputs of the unit by none; the formal reset is a plain
+// register that the unit uses as its asynchronous reset.
+/* verilator lint_off UNUSEDSIGNAL */
+/* verilator lint_off UNUSEDPARAM */
+/* verilator lint_off SYNCASYNCNET */
 
 module rbcvr_elem_arbiter_props #(
   parameter integer READY_GAP = 4
@@ -21,6 +27,11 @@ module rbcvr_elem_arbiter_props #(
   input wire        ready_i
 );
 `ifdef FORMAL
+  // The counters' width (8 bits), so that the compares are of equal widths.
+  localparam integer GapLastI = READY_GAP - 1;
+  localparam integer WaitMaxI = 2 * READY_GAP;
+  localparam [7:0] GapLast = GapLastI[7:0];
+  localparam [7:0] WaitMax = WaitMaxI[7:0];
   reg rst_q = 1'b0;
   reg past_q = 1'b0;
   always @(posedge clk) begin
@@ -59,7 +70,7 @@ module rbcvr_elem_arbiter_props #(
     if (!rst_q) assume(req_valid_i == 2'b00);
     if (p_valid[0] && !p_ready[0]) assume(req_valid_i[0] && req_addr_i[31:0] == p_addr[31:0]);
     if (p_valid[1] && !p_ready[1]) assume(req_valid_i[1] && req_addr_i[63:32] == p_addr[63:32]);
-    if (rgap >= READY_GAP - 1) assume(ready_i);
+    if (rgap >= GapLast) assume(ready_i);
   end
 
 `ifdef FORMAL_GROUP
@@ -82,8 +93,8 @@ module rbcvr_elem_arbiter_props #(
     end
     if (g_live) begin
       // Neither VU starves: a waiting request is taken within 2 * READY_GAP.
-      assert(wait0 < 2 * READY_GAP);
-      assert(wait1 < 2 * READY_GAP);
+      assert(wait0 < WaitMax);
+      assert(wait1 < WaitMax);
     end
   end
 `endif
@@ -95,10 +106,13 @@ module rbcvr_elem_arbiter_props #(
   always @(posedge clk) begin
     if (past_q) begin
       `RBCVR_COVER(1, both_q && req_ready_o[1])                      // VU0 then VU1 under contention
-      `RBCVR_COVER(2, wait1 == 2 * READY_GAP - 1 && req_ready_o[1])  // the longest wait, reached
+      `RBCVR_COVER(2, wait1 == WaitMax - 8'd1 && req_ready_o[1])  // the longest wait, reached
     end
   end
 `undef RBCVR_COVER
 `endif
 endmodule
+/* verilator lint_on SYNCASYNCNET */
+/* verilator lint_on UNUSEDPARAM */
+/* verilator lint_on UNUSEDSIGNAL */
 `default_nettype wire

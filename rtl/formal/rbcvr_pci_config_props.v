@@ -3,6 +3,12 @@
 // IDs).  Every input is free: any sequence of configuration writes, reads,
 // status events and clears.
 `default_nettype none
+// Lint: the ports and parameters are read only by the properties (under
+// FORMAL), and some outputs of the unit by none; the formal reset is a plain
+// register that the unit uses as its asynchronous reset.
+/* verilator lint_off UNUSEDSIGNAL */
+/* verilator lint_off UNUSEDPARAM */
+/* verilator lint_off SYNCASYNCNET */
 
 module rbcvr_pci_config_props (
   input wire        clk,
@@ -102,4 +108,7 @@ module rbcvr_pci_config_props (
 `undef RBCVR_COVER
 `endif
 endmodule
+/* verilator lint_on SYNCASYNCNET */
+/* verilator lint_on UNUSEDPARAM */
+/* verilator lint_on UNUSEDSIGNAL */
 `default_nettype wire

@@ -17,6 +17,12 @@
 //                clocks and never answers Retry (a disconnect after data is
 //                allowed); then every fill ends within LIVE_BOUND clocks.
 `default_nettype none
+// Lint: the ports and parameters are read only by the properties (under
+// FORMAL), and some outputs of the unit by none; the formal reset is a plain
+// register that the unit uses as its asynchronous reset.
+/* verilator lint_off UNUSEDSIGNAL */
+/* verilator lint_off UNUSEDPARAM */
+/* verilator lint_off SYNCASYNCNET */
 
 module rbcvr_pci_master_props #(
   parameter integer LIVE_GNT   = 3,   // GNT# at the latest this many clocks after REQ#
@@ -384,4 +390,7 @@ module rbcvr_pci_master_props #(
 `undef RBCVR_COVER
 `endif
 endmodule
+/* verilator lint_on SYNCASYNCNET */
+/* verilator lint_on UNUSEDPARAM */
+/* verilator lint_on UNUSEDSIGNAL */
 `default_nettype wire

@@ -3,6 +3,12 @@
 // protocol of its own to assume); only the reset is fixed: asserted in the
 // first clock and never again.
 `default_nettype none
+// Lint: the ports and parameters are read only by the properties (under
+// FORMAL), and some outputs of the unit by none; the formal reset is a plain
+// register that the unit uses as its asynchronous reset.
+/* verilator lint_off UNUSEDSIGNAL */
+/* verilator lint_off UNUSEDPARAM */
+/* verilator lint_off SYNCASYNCNET */
 
 module rbcvr_pci_parity_props (
   input wire        clk,
@@ -85,4 +91,7 @@ module rbcvr_pci_parity_props (
 `undef RBCVR_COVER
 `endif
 endmodule
+/* verilator lint_on SYNCASYNCNET */
+/* verilator lint_on UNUSEDPARAM */
+/* verilator lint_on UNUSEDSIGNAL */
 `default_nettype wire

@@ -9,47 +9,28 @@ set(RBCVR_RTL_CACHE_DEVICE_DIR ${PROJECT_SOURCE_DIR}/rtl/board CACHE PATH "direc
 set(RBCVR_RTL_BOARD_CACHE_DIR ${PROJECT_SOURCE_DIR}/rtl/cache CACHE PATH "Verilog sources of rbcvr_board_cache_ctrl")
 file(GLOB RBCVR_RTL_BOARD_CACHE_SOURCES CONFIGURE_DEPENDS
   ${RBCVR_RTL_BOARD_CACHE_DIR}/*.v ${PROJECT_SOURCE_DIR}/rtl/lib/*.v)
-verilate(rbcvr_rtl
-  SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
-  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
-  TOP_MODULE rbcvr_cache_device
-  PREFIX Vrbcvr_cache_device
-  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE
-  OPT_FAST -O2
-  OPT_SLOW -O1
-  OPT_GLOBAL -O2)
-# The 16-bit-tag variant (ShortTag = 1: exact per MDRP, swept on every MDRP
-# write), measured beside the contract's 22-bit tags and tested against the
-# model swept the same way.
-verilate(rbcvr_rtl
-  SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
-  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
-  TOP_MODULE rbcvr_cache_device
-  PREFIX Vrbcvr_cache_device_short
-  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE -GShortTag=1
-  OPT_FAST -O2
-  OPT_SLOW -O1
-  OPT_GLOBAL -O2)
-# The paper's controller (HitUnderMiss = 0: one request from take to answer),
-# the board's alternative to hit-under-miss, run through the same suite.
-verilate(rbcvr_rtl
-  SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
-  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
-  TOP_MODULE rbcvr_cache_device
-  PREFIX Vrbcvr_cache_device_serial
-  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE -GHitUnderMiss=0
-  OPT_FAST -O2
-  OPT_SLOW -O1
-  OPT_GLOBAL -O2)
-# The fill queue (FillQueue = 1: a second miss decided under a fill, its fill
-# requested so that the PCI master starts it as the first ends), run through
-# the same suite.
-verilate(rbcvr_rtl
-  SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
-  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
-  TOP_MODULE rbcvr_cache_device
-  PREFIX Vrbcvr_cache_device_fillq
-  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE -GFillQueue=1
-  OPT_FAST -O2
-  OPT_SLOW -O1
-  OPT_GLOBAL -O2)
+# Each variant is the device with one parameter set, run through the same
+# suite:
+#   Vrbcvr_cache_device         the board's default (hit-under-miss, 22-bit tags);
+#   Vrbcvr_cache_device_short   16-bit tags (ShortTag = 1: exact per MDRP, swept
+#                               on every MDRP write), tested against the model
+#                               swept the same way;
+#   Vrbcvr_cache_device_serial  the paper's controller (HitUnderMiss = 0: one
+#                               request from take to answer);
+#   Vrbcvr_cache_device_fillq   the fill queue (FillQueue = 1: a second miss
+#                               decided under a fill, its fill requested so
+#                               that the PCI master starts it as the first ends).
+foreach(cfg "Vrbcvr_cache_device;" "Vrbcvr_cache_device_short;-GShortTag=1"
+            "Vrbcvr_cache_device_serial;-GHitUnderMiss=0" "Vrbcvr_cache_device_fillq;-GFillQueue=1")
+  list(GET cfg 0 prefix)
+  list(GET cfg 1 param)
+  verilate(rbcvr_rtl
+    SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
+    INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
+    TOP_MODULE rbcvr_cache_device
+    PREFIX ${prefix}
+    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE ${param}
+    OPT_FAST -O2
+    OPT_SLOW -O1
+    OPT_GLOBAL -O2)
+endforeach()
