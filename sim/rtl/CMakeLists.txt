@@ -1,5 +1,5 @@
 # The Verilog RTL under Verilator: one static library, rbcvr_rtl, holding the
-# verilated models (each a verilate() call into this target) and the C++
+# verilated models (each an rbcvr_verilate() call into this target) and the C++
 # harness around them (every sim/rtl/*.cpp).
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 
@@ -24,16 +24,37 @@ file(GLOB RBCVR_RTL_VU_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_DIR}/*.v)
 # the context's randReset(), so a test with randReset(2) starts every register
 # (and the un-reset SRAM) at random, and a missing reset shows up.
 set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-verilate(rbcvr_rtl
+option(RBCVR_COVERAGE "Verilate every model with line, toggle and user coverage" OFF)
+
+# rbcvr_verilate(PREFIX name TOP module SOURCES ... [INCLUDE_DIRS ...]
+#                [ARGS ...] [TRACE]): one Verilator model into rbcvr_rtl,
+# with the flags every model shares (RBCVR_VERILATOR_ARGS, the optimisation
+# levels, coverage when RBCVR_COVERAGE is on). ARGS are this model's own
+# parameters and defines; TRACE gives it an FST trace.
+function(rbcvr_verilate)
+  cmake_parse_arguments(V "TRACE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
+  set(extra)
+  if(V_TRACE)
+    list(APPEND extra TRACE_FST)
+  endif()
+  if(RBCVR_COVERAGE)
+    list(APPEND extra COVERAGE)
+  endif()
+  verilate(rbcvr_rtl
+    SOURCES ${V_SOURCES}
+    INCLUDE_DIRS ${V_INCLUDE_DIRS}
+    TOP_MODULE ${V_TOP}
+    PREFIX ${V_PREFIX}
+    ${extra}
+    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS}
+    OPT_FAST -O2
+    OPT_SLOW -O1
+    OPT_GLOBAL -O2)
+endfunction()
+
+rbcvr_verilate(PREFIX Vrbcvr_vu TOP rbcvr_vu TRACE
   SOURCES ${RBCVR_RTL_VU_SOURCES}
-  INCLUDE_DIRS ${RBCVR_RTL_VU_DIR}
-  TOP_MODULE rbcvr_vu
-  PREFIX Vrbcvr_vu
-  TRACE_FST
-  VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS}
-  OPT_FAST -O2
-  OPT_SLOW -O1
-  OPT_GLOBAL -O2)
+  INCLUDE_DIRS ${RBCVR_RTL_VU_DIR})
 
 # Other units verilated into the same library (sim/rtl/pci.cmake, top.cmake, ...).
 file(GLOB RBCVR_RTL_EXTRA CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)

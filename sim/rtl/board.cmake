@@ -17,9 +17,6 @@ foreach(dir ${RBCVR_RTL_BOARD_DIRS})
 endforeach()
 # The k+1 card's top is not below this one.
 list(FILTER RBCVR_RTL_BOARD_SOURCES EXCLUDE REGEX "/rbcvr_top\\.v$")
-if(NOT DEFINED RBCVR_VERILATOR_ARGS)
-  set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-endif()
 
 # The board as it is, with two VUs and with one, and the board whose cache
 # device has the fill queue with 16-bit tags (CACHE_FILL_QUEUE = 1,
@@ -30,14 +27,8 @@ foreach(cfg "Vrbcvr_board;2;" "Vrbcvr_board1;1;" "Vrbcvr_board_fq;2;+define+RBCV
   list(GET cfg 1 vus)
   list(GET cfg 2 defines)
   separate_arguments(defines)
-  verilate(rbcvr_rtl
+  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_board_bench TRACE
     SOURCES ${RBCVR_RTL_BOARD_SOURCES}
     INCLUDE_DIRS ${RBCVR_RTL_BOARD_DIRS}
-    TOP_MODULE rbcvr_board_bench
-    PREFIX ${prefix}
-    TRACE_FST
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} -GVUS=${vus} -DRBCVR_OBSERVE --timescale 1ns/1ps ${defines}
-    OPT_FAST -O2
-    OPT_SLOW -O1
-    OPT_GLOBAL -O2)
+    ARGS -GVUS=${vus} -DRBCVR_OBSERVE --timescale 1ns/1ps ${defines})
 endforeach()

@@ -24,13 +24,8 @@ foreach(cfg "Vrbcvr_cache_device;" "Vrbcvr_cache_device_short;-GShortTag=1"
             "Vrbcvr_cache_device_serial;-GHitUnderMiss=0" "Vrbcvr_cache_device_fillq;-GFillQueue=1")
   list(GET cfg 0 prefix)
   list(GET cfg 1 param)
-  verilate(rbcvr_rtl
+  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_cache_device
     SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
     INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
-    TOP_MODULE rbcvr_cache_device
-    PREFIX ${prefix}
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} +define+RBCVR_OBSERVE ${param}
-    OPT_FAST -O2
-    OPT_SLOW -O1
-    OPT_GLOBAL -O2)
+    ARGS +define+RBCVR_OBSERVE ${param})
 endforeach()

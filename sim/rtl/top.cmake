@@ -25,36 +25,22 @@ foreach(dir ${RBCVR_RTL_TOP_DIRS})
   list(APPEND RBCVR_RTL_TOP_SOURCES ${srcs})
 endforeach()
 file(GLOB RBCVR_RTL_CACHE_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_CACHE_DIR}/*.v)
-if(NOT DEFINED RBCVR_VERILATOR_ARGS)
-  set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-endif()
 
 foreach(cfg "Vrbcvr_top;2;0" "Vrbcvr_top_hum;2;1" "Vrbcvr_top1;1;0")
   list(GET cfg 0 prefix)
   list(GET cfg 1 vus)
   list(GET cfg 2 hum)
-  verilate(rbcvr_rtl
+  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_top TRACE
     SOURCES ${RBCVR_RTL_TOP_SOURCES}
     INCLUDE_DIRS ${RBCVR_RTL_TOP_DIRS}
-    TOP_MODULE rbcvr_top
-    PREFIX ${prefix}
-    TRACE_FST
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} -GVUS=${vus} -GHIT_UNDER_MISS=${hum} --timescale 1ns/1ps
-    OPT_FAST -O2
-    OPT_SLOW -O1
-    OPT_GLOBAL -O2)
+    ARGS -GVUS=${vus} -GHIT_UNDER_MISS=${hum} --timescale 1ns/1ps)
 endforeach()
 
 foreach(cfg "Vrbcvr_cache_ctrl;0" "Vrbcvr_cache_ctrl_hum;1")
   list(GET cfg 0 prefix)
   list(GET cfg 1 hum)
-  verilate(rbcvr_rtl
+  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_cache_ctrl
     SOURCES ${RBCVR_RTL_CACHE_SOURCES}
     INCLUDE_DIRS ${RBCVR_RTL_CACHE_DIR}
-    TOP_MODULE rbcvr_cache_ctrl
-    PREFIX ${prefix}
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} -GHitUnderMiss=${hum}
-    OPT_FAST -O2
-    OPT_SLOW -O1
-    OPT_GLOBAL -O2)
+    ARGS -GHitUnderMiss=${hum})
 endforeach()

@@ -11,20 +11,11 @@ if(NOT DEFINED RBCVR_RTL_VU_DIR)
 endif()
 set(RBCVR_RTL_VU_FIT_DIR ${PROJECT_SOURCE_DIR}/rtl/vu_fit CACHE PATH "Verilog sources of rbcvr_vu_fit")
 file(GLOB RBCVR_RTL_VU_FIT_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_FIT_DIR}/*.v ${RBCVR_RTL_VU_DIR}/*.v)
-if(NOT DEFINED RBCVR_VERILATOR_ARGS)
-  set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-endif()
 foreach(cfg "Vrbcvr_vu_fit;0" "Vrbcvr_vu_fit_stats;1" "Vrbcvr_vu_fit_record;2")
   list(GET cfg 0 prefix)
   list(GET cfg 1 stats)
-  verilate(rbcvr_rtl
+  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_vu_fit TRACE
     SOURCES ${RBCVR_RTL_VU_FIT_SOURCES}
     INCLUDE_DIRS ${RBCVR_RTL_VU_FIT_DIR} ${RBCVR_RTL_VU_DIR}
-    TOP_MODULE rbcvr_vu_fit
-    PREFIX ${prefix}
-    TRACE_FST
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} -GStats=${stats}
-    OPT_FAST -O2
-    OPT_SLOW -O1
-    OPT_GLOBAL -O2)
+    ARGS -GStats=${stats})
 endforeach()
