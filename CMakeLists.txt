@@ -104,6 +104,21 @@ file(APPEND ${RBCVR_LAYERS_FILE} "sim/rtl: sim sim/pci hls host_sw/perf host_sw/
 file(APPEND ${RBCVR_LAYERS_FILE} "sim/pci: sim hls host_sw/perf host_sw/render host_sw/vu tables host_sw/formats host_sw/common\n")
 file(APPEND ${RBCVR_LAYERS_FILE} "host_sw/cli: *\ntests: *\n")
 
+# The one register map (rtl/regmap/rbcvr_regmap.json): every build runs the
+# generator, which rewrites its C++ and Verilog files (hls/vu_regmap.hpp,
+# rtl/vu/rbcvr_vu_pkg.vh, ...) only when the spec changed, so an edited spec
+# reaches both languages in the next build. The files are committed too, for
+# the Verilog tools that read rtl/ without a build; a test keeps them in step.
+find_program(RBCVR_REGMAP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RBCVR_REGMAP_PYTHON)
+  find_program(RBCVR_REGMAP_PYTHON NAMES python3 REQUIRED)
+endif()
+add_custom_target(regmap
+  COMMAND ${RBCVR_REGMAP_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/regmap.py
+  COMMENT "Register map: rtl/regmap/rbcvr_regmap.json -> C++ and Verilog" VERBATIM)
+add_dependencies(rbcvr_hls regmap)
+add_dependencies(rbcvr_sim regmap)
+
 # The weight PROM, computed by its definition (tables/) and written at build
 # time as a $readmemh file for the RTL and as raw bytes.
 add_executable(gen_weights tables/gen_weights/gen_weights.cpp)

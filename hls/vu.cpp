@@ -69,8 +69,8 @@ static void shadow_write(const HostRegs& q, HostRegs& d, int a, const uintw<32>&
   } else if (a == kRegF0) {
     d.sh_f = v;
   } else if (a == kRegCount) {
-    d.sh_n = v.slc<12>(0);
-    d.sh_octant = v.slc<3>(12);
+    d.sh_n = v.slc<kRegCountNW>(kRegCountNLsb);
+    d.sh_octant = v.slc<kRegCountOctantW>(kRegCountOctantLsb);
   } else if (a == kRegStart) {
     d.pending = true;
   } else if (a >= kRegIncBase) {
@@ -93,15 +93,15 @@ void host_regs(const HostRegs& q, HostRegs& d, const VuIn& in, bool start, IncSr
   if (a == kRegBase) {
     d.base = v;
   } else if (a == kRegBits) {
-    d.bx = v.slc<4>(0);
-    d.by = v.slc<4>(4);
-    d.bz = v.slc<4>(8);
+    d.bx = v.slc<kRegBitsBxW>(kRegBitsBxLsb);
+    d.by = v.slc<kRegBitsByW>(kRegBitsByLsb);
+    d.bz = v.slc<kRegBitsBzW>(kRegBitsBzLsb);
   } else if (a == kRegThreshold) {
     d.threshold = v.slc<8>(0);
   } else if (a == kRegLanding) {
     d.landing = v.slc<12>(0);
   } else if (a == kRegMaterials) {
-    for (int t = 0; t < kMaterialsHw; ++t) d.prop[t] = v.slc<2>(2 * t);
+    for (int t = 0; t < kMaterialsHw; ++t) d.prop[t] = v.slc<kPropW>(kPropW * t);
   } else if (!q.pending) {  // the shadow set is locked while a start is pending
     shadow_write(q, d, a, v, sram);
   }
@@ -275,9 +275,9 @@ void Vu::addr_seq(const Regs& q, Regs& d, const VuIn& in) {
     d.r = rn;
     if (rn > q.limit) {
       d.req_valid = true;
-      d.req_x = nx.slc<8>(16);
-      d.req_y = ny.slc<8>(16);
-      d.req_z = nz.slc<8>(16);
+      d.req_x = nx.slc<kCellW>(kPosCellLsb);
+      d.req_y = ny.slc<kCellW>(kPosCellLsb);
+      d.req_z = nz.slc<kCellW>(kPosCellLsb);
       d.req_addr = element_address(q.regs.base, q.regs.bx, q.regs.by, q.regs.bz, d.req_x, d.req_y, d.req_z);
     }
     prom_if(q, d, e, ec);
@@ -298,11 +298,11 @@ void Vu::prom_if(const Regs& q, Regs& d, const elem_t& e, const ElemClass& ec) {
   g.below = false;
   g.opaque = ec.opaque;
   g.tag = ec.tag;
-  g.cu = e.slc<8>(0);
-  g.dc = e.slc<8>(8);
+  g.cu = e.slc<kGreyW>(kElemCuLsb);
+  g.dc = e.slc<kGreyW>(kElemDcLsb);
   g.c = 0;
   g.i = 0;
-  g.cue = q.f.slc<8>(8);
+  g.cue = q.f.slc<kGreyW>(kCueLsb);
   g.r = q.r;
   d.st0 = g;
   d.prom_addr = weight_address(e, q.px, q.py, q.pz);
@@ -323,9 +323,9 @@ void Vu::addr_seq_start(const Regs& q, Regs& d) {
   for (int t = 0; t < kMaterialsHw; ++t) d.acc[t] = 0;
   for (int k = 0; k < kStatCounters; ++k) d.count[k] = 0;
   d.req_valid = q.regs.sh_n > 0;
-  d.req_x = q.regs.sh_x.slc<8>(16);
-  d.req_y = q.regs.sh_y.slc<8>(16);
-  d.req_z = q.regs.sh_z.slc<8>(16);
+  d.req_x = q.regs.sh_x.slc<kCellW>(kPosCellLsb);
+  d.req_y = q.regs.sh_y.slc<kCellW>(kPosCellLsb);
+  d.req_z = q.regs.sh_z.slc<kCellW>(kPosCellLsb);
   d.req_addr = element_address(q.regs.base, q.regs.bx, q.regs.by, q.regs.bz, d.req_x, d.req_y, d.req_z);
 }
 

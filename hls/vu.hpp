@@ -16,49 +16,24 @@
 #include <cstdint>
 
 #include "hls/bits.hpp"
+#include "hls/vu_regmap.hpp"
 
 namespace hls {
 
 // --- Widths (docs/design.md sections 3, 8, 9) ------------------------------------
-using pos_t = uintw<24>;    // 8.16 unsigned position, wraps
-using inc_t = uintw<24>;    // m[s] * dX modulo 2^24 (adding it wraps like a signed step)
-using cue_t = uintw<16>;    // depth-cue factor; only bits 15:8 are ever used, so 16 bits suffice
-using cnt_t = uintw<12>;    // raypoint counter and the per-ray statistics counters (<= N <= 4095)
-using acc_t = uintw<20>;    // saturating accumulator
-using grey_t = uintw<8>;    // intensities, weights, depth-cue multiplier input
-using elem_t = uintw<32>;   // code element
-using addr_t = uintw<32>;   // PCI byte address
-using prom_addr_t = uintw<20>;
-using regaddr_t = uintw<7>;
-
-inline constexpr int kSkipEntries = 8;
-inline constexpr int kMaterialsHw = 4;
-inline constexpr int kStatCounters = 5;
-// Index of each statistics counter in count[] / res_count[].
-inline constexpr int kStatVisited = 0, kStatEmpty = 1, kStatDiscarded = 2, kStatBelow = 3, kStatFull = 4;
-
-// --- Host register map (word addresses on the register write port) ----------
-// Per frame (written while the unit is idle):
-inline constexpr int kRegBase = 0;       // byte address of the memory image
-inline constexpr int kRegBits = 1;       // bx[3:0] | by[7:4] | bz[11:8]
-inline constexpr int kRegThreshold = 2;  // T[7:0]
-inline constexpr int kRegLanding = 3;    // L[11:0]
-inline constexpr int kRegMaterials = 4;  // P[t] in bits 2t+1:2t
-// Per ray (a shadow set, written while out().shadow_free; START hands it over):
-inline constexpr int kRegId = 8;         // tag returned with the result
-inline constexpr int kRegX = 9;          // 8.16
-inline constexpr int kRegY = 10;
-inline constexpr int kRegZ = 11;
-inline constexpr int kRegF0 = 12;        // bits 15:0 of F0
-inline constexpr int kRegCount = 13;     // N[11:0] | octant[14:12]
-inline constexpr int kRegStart = 15;     // any write: the shadow set is complete
-// Increment SRAM (figure 12): 32 + 8*s + field, field 0..4 = m*dX, m*dY, m*dZ, m*dF, m.
-inline constexpr int kRegIncBase = 32;
-inline constexpr int kIncX = 0, kIncY = 1, kIncZ = 2, kIncF = 3, kIncM = 4;
-
-// Material property codes (P[t]); 0 and 3 discard.
-inline constexpr int kPropOpaque = 1;
-inline constexpr int kPropTranslucent = 2;
+// Every width, register address and field comes from the one register map
+// (rtl/regmap/rbcvr_regmap.json, generated into hls/vu_regmap.hpp and the
+// Verilog's rbcvr_vu_pkg.vh).
+using pos_t = uintw<kPosW>;            // 8.16 unsigned position, wraps
+using inc_t = uintw<kIncW>;            // m[s] * dX modulo 2^24 (adding it wraps like a signed step)
+using cue_t = uintw<kCueW>;            // depth-cue factor; only bits 15:8 are ever used, so 16 bits suffice
+using cnt_t = uintw<kCntW>;            // raypoint counter and the per-ray statistics counters (<= N <= 4095)
+using acc_t = uintw<kAccW>;            // saturating accumulator
+using grey_t = uintw<kGreyW>;          // intensities, weights, depth-cue multiplier input
+using elem_t = uintw<kElemW>;          // code element
+using addr_t = uintw<kAddrW>;          // PCI byte address
+using prom_addr_t = uintw<kPromAddrW>;
+using regaddr_t = uintw<kRegAddrW>;
 
 // --- Ports ------------------------------------------------------------------
 struct VuIn {

@@ -39,5 +39,6 @@ endif()
 # The same commands on two MPI ranks (registered only with MPI and mpirun).
 add_subdirectory(scale)
 add_subdirectory(docs)
+add_subdirectory(regmap)
 # Formal proofs of the PCI master and the element arbiter (scripts/formal.sh).
 add_subdirectory(formal)

@@ -91,17 +91,14 @@ module rbcvr_board #(
   output wire [1:0]  dbg_vu_idle_o,    // each VU has no ray running
   output wire        dbg_bus_fault_o   // two drivers on LD or CD in this clock
 );
+  `include "rbcvr_vu_pkg.vh"
   localparam integer Units  = 2;
-  localparam integer WordW  = 32;
-  localparam integer CellW  = 8;
-  localparam integer PromAw = 20;
-  localparam integer PromDw = 8;
   localparam integer LineW  = 28;
 
   // ---- Traces ------------------------------------------------------------------
-  wire [WordW-1:0]  pci_ld, pci_cd;
+  wire [DataW-1:0]  pci_ld, pci_cd;
   wire              pci_ld_oe, pci_cd_oe;
-  wire [Units*WordW-1:0] vu_ld;
+  wire [Units*DataW-1:0] vu_ld;
   wire [Units-1:0]  vu_ld_oe;
   wire [1:0]        wr_valid;
   wire              cwr_valid;
@@ -111,8 +108,8 @@ module rbcvr_board #(
   wire [Units-1:0]  res_valid, shadow_free, idle, vu_err;
   wire [Units-1:0]  req_valid, req_ready, rsp_valid;
   wire [Units*CellW-1:0] req_x, req_y, req_z;
-  wire [Units*PromAw-1:0] prom_addr;
-  wire [Units*PromDw-1:0] prom_data = {prom1_data_i, prom0_data_i};
+  wire [Units*PromAddrW-1:0] prom_addr;
+  wire [Units*PromDataW-1:0] prom_data = {prom1_data_i, prom0_data_i};
   wire              sram_oe;
   wire              fill_req, fill_valid, fill_done, fill_err, fill_perr;
   wire [LineW-1:0]  fill_addr;
@@ -120,11 +117,11 @@ module rbcvr_board #(
   wire [2:0]        cache_status;
 
   // LD: the PCI device's register writes or one VU's result word.
-  wire [WordW-1:0] ld = ({WordW{pci_ld_oe}} & pci_ld)
-                      | ({WordW{vu_ld_oe[0]}} & vu_ld[0 +: WordW])
-                      | ({WordW{vu_ld_oe[1]}} & vu_ld[WordW +: WordW]);
+  wire [DataW-1:0] ld = ({DataW{pci_ld_oe}} & pci_ld)
+                      | ({DataW{vu_ld_oe[0]}} & vu_ld[0 +: DataW])
+                      | ({DataW{vu_ld_oe[1]}} & vu_ld[DataW +: DataW]);
   // CD: the SRAM's read data or the PCI device's fill word.
-  wire [WordW-1:0] cd = ({WordW{sram_oe}} & sram_rdata_i) | ({WordW{pci_cd_oe}} & pci_cd);
+  wire [DataW-1:0] cd = ({DataW{sram_oe}} & sram_rdata_i) | ({DataW{pci_cd_oe}} & pci_cd);
 
   wire [2:0] ld_drivers = {pci_ld_oe, vu_ld_oe};
   wire       ld_fault = (ld_drivers & (ld_drivers - 3'd1)) != 3'd0;
@@ -246,7 +243,7 @@ module rbcvr_board #(
           .clk_i        (clk_i),
           .rst_ni       (rst_ni),
           .ld_i         (ld),
-          .ld_o         (vu_ld[u*WordW +: WordW]),
+          .ld_o         (vu_ld[u*DataW +: DataW]),
           .ld_oe_o      (vu_ld_oe[u]),
           .wr_valid_i   (wr_valid[u]),
           .wr_addr_i    (wr_addr),
@@ -264,12 +261,12 @@ module rbcvr_board #(
           .req_ready_i  (req_ready[u]),
           .rsp_valid_i  (rsp_valid[u]),
           .cd_i         (cd),
-          .prom_addr_o  (prom_addr[u*PromAw +: PromAw]),
-          .prom_data_i  (prom_data[u*PromDw +: PromDw])
+          .prom_addr_o  (prom_addr[u*PromAddrW +: PromAddrW]),
+          .prom_data_i  (prom_data[u*PromDataW +: PromDataW])
         );
       end else begin : g_off
         // An empty socket: never free for a ray, idle, no request, no result.
-        assign vu_ld[u*WordW +: WordW] = {WordW{1'b0}};
+        assign vu_ld[u*DataW +: DataW] = {DataW{1'b0}};
         assign vu_ld_oe[u] = 1'b0;
         assign res_valid[u] = 1'b0;
         assign shadow_free[u] = 1'b0;
@@ -279,16 +276,16 @@ module rbcvr_board #(
         assign req_x[u*CellW +: CellW] = {CellW{1'b0}};
         assign req_y[u*CellW +: CellW] = {CellW{1'b0}};
         assign req_z[u*CellW +: CellW] = {CellW{1'b0}};
-        assign prom_addr[u*PromAw +: PromAw] = {PromAw{1'b0}};
+        assign prom_addr[u*PromAddrW +: PromAddrW] = {PromAddrW{1'b0}};
         wire unused_socket = ^{wr_valid[u], res_rd[u], res_pop[u], req_ready[u], rsp_valid[u],
-                               prom_data[u*PromDw +: PromDw]};
+                               prom_data[u*PromDataW +: PromDataW]};
       end
     end
   endgenerate
 
   assign sram_wdata_o    = cd;
-  assign prom0_addr_o    = prom_addr[0 +: PromAw];
-  assign prom1_addr_o    = prom_addr[PromAw +: PromAw];
+  assign prom0_addr_o    = prom_addr[0 +: PromAddrW];
+  assign prom1_addr_o    = prom_addr[PromAddrW +: PromAddrW];
   assign dbg_vu_err_o    = vu_err;
   assign dbg_vu_idle_o   = idle;
   assign dbg_bus_fault_o = ld_fault || cd_fault;

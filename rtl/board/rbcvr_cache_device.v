@@ -67,13 +67,10 @@ module rbcvr_cache_device #(
 `endif
 );
   `include "rbcvr_vu_pkg.vh"
+  `include "rbcvr_card_pkg.vh"
 
   localparam integer CoordW = 7;
   localparam integer ShiftW = 3;
-  localparam [RegAddrW-1:0] CacheRegControl = 7'd2;
-  localparam [RegAddrW-1:0] CacheRegMdrp    = 7'd3;
-  localparam integer CtlInvalidate = 0;
-  localparam integer CtlErrClear   = 1;
   localparam integer MdrpW = 3 * CoordW;
 
   // ---- Snooped VU registers and the cache registers --------------------------
@@ -95,8 +92,8 @@ module rbcvr_cache_device #(
   wire [CoordW-1:0] ones = {CoordW{1'b1}};
   wire base_wr = wr_valid_i && wr_addr_i == RegBase;
   wire bits_wr = wr_valid_i && wr_addr_i == RegBits;
-  wire ctl_wr  = cwr_valid_i && wr_addr_i == CacheRegControl;
-  wire mdrp_wr = cwr_valid_i && wr_addr_i == CacheRegMdrp;
+  wire ctl_wr  = cwr_valid_i && wr_addr_i == WordControl;
+  wire mdrp_wr = cwr_valid_i && wr_addr_i == WordMdrp;
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -118,7 +115,7 @@ module rbcvr_cache_device #(
       end
       if (mdrp_wr) mdrp_q <= ld_i[MdrpW-1:0];
       inv_q     <= ctl_wr && ld_i[CtlInvalidate];
-      eclr_q    <= ctl_wr && ld_i[CtlErrClear];
+      eclr_q    <= ctl_wr && ld_i[CtlClearErrors];
       mdrp_wr_q <= mdrp_wr;
     end
   end

@@ -22,11 +22,13 @@
 // STREAM_RESULTS = 1: a result read runs at one data phase a clock, res_sel_o
 // two words ahead of the word on AD (0: a wait state after each word, as
 // configuration and register reads keep; docs/rtl_pci.md).
+`include "rbcvr_card_defs.vh"
+
 module rbcvr_pci_device #(
   parameter integer VUS       = 2,
   parameter integer STREAM_RESULTS = 1,
-  parameter [15:0]  VENDOR_ID = 16'h5242,
-  parameter [15:0]  DEVICE_ID = 16'h5643
+  parameter [15:0]  VENDOR_ID = `RBCVR_CARD_VENDOR_ID,
+  parameter [15:0]  DEVICE_ID = `RBCVR_CARD_DEVICE_ID
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,

@@ -17,11 +17,13 @@
 //   everything else reads 0, writes are ignored
 //
 // Writes honour the byte enables (enumeration software writes single bytes).
+`include "rbcvr_card_defs.vh"
+
 module rbcvr_pci_config #(
-  parameter [15:0] VENDOR_ID    = 16'h5242,   // placeholder, not an assigned ID
-  parameter [15:0] DEVICE_ID    = 16'h5643,
-  parameter [7:0]  REVISION_ID  = 8'h01,
-  parameter [23:0] CLASS_CODE   = 24'h0B4000, // processor / co-processor
+  parameter [15:0] VENDOR_ID    = `RBCVR_CARD_VENDOR_ID,   // placeholder, not an assigned ID
+  parameter [15:0] DEVICE_ID    = `RBCVR_CARD_DEVICE_ID,
+  parameter [7:0]  REVISION_ID  = `RBCVR_CARD_REVISION_ID,
+  parameter [23:0] CLASS_CODE   = `RBCVR_CARD_CLASS_CODE, // processor / co-processor
   parameter [7:0]  MIN_GNT      = 8'h02,      // a fill holds the bus about 0.4 us (units of 0.25 us)
   parameter [7:0]  MAX_LAT      = 8'h04,      // and wants it again within about 1 us
   parameter [1:0]  DEVSEL_TIMING = 2'b01      // 01 medium, 10 slow (the board device)

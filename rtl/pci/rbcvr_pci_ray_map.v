@@ -27,14 +27,14 @@ module rbcvr_pci_ray_map (
   output wire       tail_o,     // the packed last word: the tail follows it
   output wire       valid_o     // the offset lies inside the window
 );
-  localparam integer OFF_ENTRY0 = 35;  // first word of SRAM entry 0
-  localparam integer OFF_ID     = 39;
-  localparam integer OFF_LAST   = 43;
-  localparam integer ID_MINUS_OFF = 31; // register 8 sits at offset 39
-  localparam integer REG_F0     = 12;
-  localparam integer SRAM_ROW0  = 4;    // increment SRAM at 32 + 8s + f = 8*(4 + s) + f
-  localparam integer ENTRIES    = 64;
-  localparam integer FIELDS     = 5;
+  `include "rbcvr_card_pkg.vh"
+  localparam integer FIELDS     = VuIncFields;  // words an SRAM entry takes in the window
+  localparam integer ENTRIES    = 64;            // offsets the table covers (six bits)
+  localparam integer OFF_ENTRY0 = 7 * FIELDS;    // first word of SRAM entry 0 (entries 7..1 before it)
+  localparam integer OFF_ID     = OFF_ENTRY0 + FIELDS - 1;  // entry 0 has no m word: the tail writes it
+  localparam integer OFF_LAST   = CardRayWords - 1;
+  localparam integer ID_MINUS_OFF = OFF_ID - VuAddrId;
+  localparam integer INC_STRIDE = 8;             // VU registers an SRAM entry spans
 
   // The VU register address of offset `off`.
   /* verilator lint_off UNUSEDSIGNAL */
@@ -45,13 +45,13 @@ module rbcvr_pci_ray_map (
       if (off < OFF_ENTRY0) begin
         entry = 7 - off / FIELDS;
         field = off % FIELDS;
-        addr = (SRAM_ROW0 + entry) * 8 + field;
+        addr = VuAddrIncBase + entry * INC_STRIDE + field;
       end else if (off < OFF_ID) begin
-        addr = SRAM_ROW0 * 8 + (off - OFF_ENTRY0);
+        addr = VuAddrIncBase + (off - OFF_ENTRY0);
       end else if (off < OFF_LAST) begin
         addr = off - ID_MINUS_OFF;
       end else begin
-        addr = REG_F0;  // the last word (and, unused, the offsets beyond it)
+        addr = VuAddrF0;  // the last word (and, unused, the offsets beyond it)
       end
       map_one = addr[6:0];
     end

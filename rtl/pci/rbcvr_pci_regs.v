@@ -37,8 +37,10 @@
 // flip-flop first, and the writes reach this module a clock after their data
 // phase, so the guards after a START or a pop are a clock longer and a write
 // waits for the ray tail one clock earlier.
+`include "rbcvr_card_defs.vh"
+
 module rbcvr_pci_regs #(
-  parameter [31:0] ID_WORD = 32'h5242_4301,  // "RBC", interface version 1
+  parameter [31:0] ID_WORD = `RBCVR_CARD_ID_WORD,  // "RBC", interface version 1
   parameter integer REG_INPUTS = 0
 ) (
   input  wire        clk_i,
@@ -90,27 +92,7 @@ module rbcvr_pci_regs #(
   output wire [20:0] mdrp_o,
   output wire        cache_invalidate_o
 );
-  localparam [2:0] RG_CTRL  = 3'd0;
-  localparam [2:0] RG_RAW0  = 3'd1;
-  localparam [2:0] RG_RAW1  = 3'd2;
-  localparam [2:0] RG_BCAST = 3'd3;
-  localparam [2:0] RG_RAY0  = 3'd4;
-  localparam [2:0] RG_RAY1  = 3'd5;
-  localparam [2:0] RG_RES0  = 3'd6;
-  localparam [2:0] RG_RES1  = 3'd7;
-  localparam [6:0] W_ID      = 7'd0;
-  localparam [6:0] W_STATUS  = 7'd1;
-  localparam [6:0] W_CONTROL = 7'd2;
-  localparam [6:0] W_MDRP    = 7'd3;
-  localparam [6:0] W_INTMASK = 7'd4;
-  localparam       INTMASK_W = 5;
-  localparam [6:0] W_REGION_LAST = 7'd127;
-  localparam [6:0] RAW_FRAME_LAST = 7'd7;   // registers 0..7 per frame, 8.. per ray
-  localparam [6:0] RAY_LAST  = 7'd43;
-  localparam [6:0] RES_LAST  = 7'd7;
-  localparam [6:0] REG_COUNT = 7'd13;
-  localparam [6:0] REG_START = 7'd15;
-  localparam [6:0] REG_M0    = 7'd36;       // 32 + 8*0 + 4: m[0] of the increment SRAM
+  `include "rbcvr_card_pkg.vh"
   localparam [1:0] TAIL_COUNT = 2'd3, TAIL_M0 = 2'd2, TAIL_START = 2'd1;
 
   // ---- Port state ----------------------------------------------------------
@@ -136,13 +118,13 @@ module rbcvr_pci_regs #(
   wire [1:0]  pop_g3 = REG_INPUTS != 0 ? pop_g3_q : 2'b00;
   reg  [20:0] mdrp_q, mdrp_d;
   reg         inval_q, inval_d, clear_q, clear_d, overrun_q, overrun_d;
-  reg  [INTMASK_W-1:0] intmask_q, intmask_d;
+  reg  [IntMaskW-1:0] intmask_q, intmask_d;
   reg         int_q;
 
   // A VU's shadow registers count as busy from the START write until its
   // registered shadow_free output has had a clock to fall; a result counts as
   // gone from the pop until res_valid has had a clock to follow.
-  wire [1:0] start_g1 = wv_q & {2{wa_q == REG_START}};
+  wire [1:0] start_g1 = wv_q & {2{wa_q == VuRegStart}};
   wire [1:0] tail_for = {2{tail_q != 2'd0}} & {tail_vu_q, ~tail_vu_q};
   wire [1:0] busy_now = ~free_in | tail_for | start_g1 | start_g2_q | start_g3;
   wire [1:0] res_ok_now = valid_in & ~pop_q & ~pop_g2_q & ~pop_g3;
@@ -160,18 +142,18 @@ module rbcvr_pci_regs #(
     begin
       g = addr[9:7];
       o = addr[6:0];
-      win_last = o == W_REGION_LAST - delta ||
-                 ((g == RG_RAW0 || g == RG_RAW1 || g == RG_BCAST) && o == RAW_FRAME_LAST - delta) ||
-                 ((g == RG_RAY0 || g == RG_RAY1) && o == RAY_LAST - delta) ||
-                 ((g == RG_RES0 || g == RG_RES1) && o == RES_LAST - delta) ||
-                 (g == RG_CTRL && o == W_INTMASK - delta);
+      win_last = o == WordLast - delta ||
+                 ((g == RegionRaw0 || g == RegionRaw1 || g == RegionBroadcast) && o == VuRegFrameLast - delta) ||
+                 ((g == RegionRay0 || g == RegionRay1) && o == RayLast - delta) ||
+                 ((g == RegionResult0 || g == RegionResult1) && o == ResultLast - delta) ||
+                 (g == RegionControl && o == WordIntMask - delta);
     end
   endfunction
 
   // ---- The next data phase: ptr_i ------------------------------------------
   wire [2:0] rg  = ptr_i[9:7];
   wire [6:0] off = ptr_i[6:0];
-  wire is_res = rg == RG_RES0 || rg == RG_RES1;
+  wire is_res = rg == RegionResult0 || rg == RegionResult1;
 
   // ptr_i never runs past a window's last word (the target disconnects
   // there), so the word after it is in the same region.
@@ -181,13 +163,13 @@ module rbcvr_pci_regs #(
 
   wire [2:0] crg  = chk_addr_i[9:7];
   wire [6:0] coff = chk_addr_i[6:0];
-  wire per_ray = coff > RAW_FRAME_LAST;
+  wire per_ray = coff > VuRegFrameLast;
   assign retry_o = chk_write_i ?
-      ((crg == RG_RAW0 && per_ray && busy[0]) || (crg == RG_RAW1 && per_ray && busy[1]) ||
-       (crg == RG_BCAST && per_ray && busy != 2'b00) ||
-       (crg == RG_RAY0 && busy[0]) || (crg == RG_RAY1 && busy[1])) :
-      ((crg == RG_RES0 && coff <= RES_LAST && !res_ok[0]) ||
-       (crg == RG_RES1 && coff <= RES_LAST && !res_ok[1]));
+      ((crg == RegionRaw0 && per_ray && busy[0]) || (crg == RegionRaw1 && per_ray && busy[1]) ||
+       (crg == RegionBroadcast && per_ray && busy != 2'b00) ||
+       (crg == RegionRay0 && busy[0]) || (crg == RegionRay1 && busy[1])) :
+      ((crg == RegionResult0 && coff <= ResultLast && !res_ok[0]) ||
+       (crg == RegionResult1 && coff <= ResultLast && !res_ok[1]));
   // A write accepted now reaches the port in the next clock at the earliest
   // (in the one after with REG_INPUTS); the tail is in the way only if it
   // still has a write for that clock.
@@ -201,11 +183,11 @@ module rbcvr_pci_regs #(
   always @* begin
     rd_data_o = 32'h0000_0000;
     case (rg)
-      RG_CTRL: begin
-        if (off == W_ID) rd_data_o = ID_WORD;
-        if (off == W_STATUS) rd_data_o = status;
-        if (off == W_MDRP) rd_data_o = {11'h000, mdrp_q};
-        if (off == W_INTMASK) rd_data_o = {{(32 - INTMASK_W){1'b0}}, intmask_q};
+      RegionControl: begin
+        if (off == WordId) rd_data_o = ID_WORD;
+        if (off == WordStatus) rd_data_o = status;
+        if (off == WordMdrp) rd_data_o = {11'h000, mdrp_q};
+        if (off == WordIntMask) rd_data_o = {{(32 - IntMaskW){1'b0}}, intmask_q};
       end
       default: rd_data_o = 32'h0000_0000;  // the result words come over LD
     endcase
@@ -223,10 +205,10 @@ module rbcvr_pci_regs #(
     begin
       g = a[9:7];
       o = a[6:0];
-      wr_kind = {g == RG_RAY1 && !o[6], g == RG_RAY0 && !o[6],
-                 g == RG_RAW1 || g == RG_BCAST, g == RG_RAW0 || g == RG_BCAST,
-                 g == RG_CTRL && o == W_INTMASK, g == RG_CTRL && o == W_MDRP,
-                 g == RG_CTRL && o == W_CONTROL};
+      wr_kind = {g == RegionRay1 && !o[6], g == RegionRay0 && !o[6],
+                 g == RegionRaw1 || g == RegionBroadcast, g == RegionRaw0 || g == RegionBroadcast,
+                 g == RegionControl && o == WordIntMask, g == RegionControl && o == WordMdrp,
+                 g == RegionControl && o == WordControl};
     end
   endfunction
   reg  [KW-1:0] kind_r_q;
@@ -256,9 +238,9 @@ module rbcvr_pci_regs #(
       wv_d = tail_vu_q ? 2'b10 : 2'b01;
       tail_d = tail_q - 2'd1;
       case (tail_q)
-        TAIL_COUNT: begin wa_d = REG_COUNT; wd_d = {17'h00000, tail_cnt_word_q}; end
-        TAIL_M0:    begin wa_d = REG_M0;    wd_d = 32'd1; end
-        TAIL_START: begin wa_d = REG_START; wd_d = 32'd1; end
+        TAIL_COUNT: begin wa_d = VuRegCount; wd_d = {17'h00000, tail_cnt_word_q}; end
+        TAIL_M0:    begin wa_d = VuRegInc0M; wd_d = 32'd1; end
+        TAIL_START: begin wa_d = VuRegStart; wd_d = 32'd1; end
         default:    begin wa_d = wa_q;      wd_d = wd_q; end
       endcase
       // The target waits while a tail runs, so a write here would be a bug.
@@ -275,7 +257,7 @@ module rbcvr_pci_regs #(
         wa_d = woff;
         wd_d = wr_data_i;
       end
-      if (kind[K_INTMASK]) intmask_d = wr_data_i[INTMASK_W-1:0];
+      if (kind[K_INTMASK]) intmask_d = wr_data_i[IntMaskW-1:0];
       if (k_raw != 2'b00) begin
         wv_d = k_raw;
         wa_d = woff;
@@ -298,9 +280,9 @@ module rbcvr_pci_regs #(
   wire [2:0] rrg = rd_addr_i[9:7];
   always @* begin
     pop_d = 2'b00;
-    if (rd_i && rd_addr_i[6:0] == RES_LAST) begin
-      if (rrg == RG_RES0) pop_d[0] = 1'b1;
-      if (rrg == RG_RES1) pop_d[1] = 1'b1;
+    if (rd_i && rd_addr_i[6:0] == ResultLast) begin
+      if (rrg == RegionResult0) pop_d[0] = 1'b1;
+      if (rrg == RegionResult1) pop_d[1] = 1'b1;
     end
   end
 
@@ -332,7 +314,7 @@ module rbcvr_pci_regs #(
       pop_q <= 2'b00;
       pop_g2_q <= 2'b00;
       mdrp_q <= 21'd0;
-      intmask_q <= {INTMASK_W{1'b0}};
+      intmask_q <= {IntMaskW{1'b0}};
       int_q <= 1'b0;
       inval_q <= 1'b0;
       clear_q <= 1'b0;

@@ -31,9 +31,11 @@
 // states.
 // Reactions to TRDY#, STOP#, DEVSEL#, GNT#, FRAME# and IRDY# within a data
 // phase stay on the pins in both.
+`include "rbcvr_card_defs.vh"
+
 module rbcvr_pci_unit #(
-  parameter [15:0] VENDOR_ID = 16'h5242,
-  parameter [15:0] DEVICE_ID = 16'h5643,
+  parameter [15:0] VENDOR_ID = `RBCVR_CARD_VENDOR_ID,
+  parameter [15:0] DEVICE_ID = `RBCVR_CARD_DEVICE_ID,
   parameter integer REG_INPUTS = 0,
   parameter integer STREAM_RESULTS = 0
 ) (

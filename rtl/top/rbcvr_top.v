@@ -18,11 +18,13 @@
 //   24 fill error (sticky)        25 fill parity error (sticky)
 //   26 cache valid sweep running  27 a VU's sticky error flag
 //   31:30 number of VUs
+`include "rbcvr_card_defs.vh"
+
 module rbcvr_top #(
   parameter integer  VUS       = 2,
   parameter integer  HIT_UNDER_MISS = 0,  // 1: the cache serves hits while a fill is on the bus
-  parameter [15:0]   VENDOR_ID = 16'h5242,
-  parameter [15:0]   DEVICE_ID = 16'h5643
+  parameter [15:0]   VENDOR_ID = `RBCVR_CARD_VENDOR_ID,
+  parameter [15:0]   DEVICE_ID = `RBCVR_CARD_DEVICE_ID
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -74,12 +76,8 @@ module rbcvr_top #(
   output wire [1:0]  dbg_vu_err_o,     // each VU's sticky error flags, ORed
   output wire [1:0]  dbg_vu_idle_o     // each VU has no ray running
 );
+  `include "rbcvr_vu_pkg.vh"
   localparam integer Units   = 2;      // VU slots of the PCI unit's map
-  localparam integer AddrW   = 32;
-  localparam integer CellW   = 8;
-  localparam integer PromAw  = 20;
-  localparam integer PromDw  = 8;
-  localparam integer WordW   = 32;
   localparam [1:0]   VuCount = VUS == 1 ? 2'd1 : 2'd2;
 
   // ---- Wires between the units ---------------------------------------------
@@ -88,12 +86,12 @@ module rbcvr_top #(
   wire [31:0]        vu_wr_data;
   wire [1:0]         vu_shadow_free, vu_idle, vu_res_valid, vu_res_pop, vu_err;
   wire [2:0]         vu_res_sel;
-  wire [Units*WordW-1:0] vu_res_word;
+  wire [Units*DataW-1:0] vu_res_word;
   wire [1:0]         vu_req_valid, vu_req_ready;
   wire [Units*AddrW-1:0] vu_req_addr;
   wire [Units*CellW-1:0] vu_req_x, vu_req_y, vu_req_z;
-  wire [Units*PromAw-1:0] prom_addr;
-  wire [Units*PromDw-1:0] prom_data = {prom1_data_i, prom0_data_i};
+  wire [Units*PromAddrW-1:0] prom_addr;
+  wire [Units*PromDataW-1:0] prom_data = {prom1_data_i, prom0_data_i};
   wire [20:0]        mdrp;
   wire               cache_invalidate, err_clear;
   wire               fill_req, fill_valid, fill_done, fill_err, fill_perr;
@@ -104,7 +102,7 @@ module rbcvr_top #(
   wire [20:0]        arb_blk;
   wire [1:0]         arb_sub;
   wire [1:0]         rsp_valid;
-  wire [Units*WordW-1:0] rsp_data;
+  wire [Units*DataW-1:0] rsp_data;
   wire               cache_clearing, cache_fill_err, cache_perr;
 
   wire [7:0] top_status = {VuCount, 2'b00, |vu_err, cache_clearing, cache_perr, cache_fill_err};
@@ -171,7 +169,7 @@ module rbcvr_top #(
     .vu_res_valid_i    (vu_res_valid),
     .vu_res_rd_o       (vu_res_rd),
     .vu_res_sel_o      (vu_res_sel),
-    .res_word_i        (vu_res_rd[1] ? vu_res_word[WordW +: WordW] : vu_res_word[0 +: WordW]),
+    .res_word_i        (vu_res_rd[1] ? vu_res_word[DataW +: DataW] : vu_res_word[0 +: DataW]),
     .vu_res_pop_o      (vu_res_pop),
     .mdrp_o            (mdrp),
     .cache_invalidate_o(cache_invalidate),
@@ -254,8 +252,8 @@ module rbcvr_top #(
           .wr_data_i        (vu_wr_data),
           .req_ready_i      (vu_req_ready[u]),
           .rsp_valid_i      (rsp_valid[u]),
-          .rsp_data_i       (rsp_data[u*WordW +: WordW]),
-          .prom_data_i      (prom_data[u*PromDw +: PromDw]),
+          .rsp_data_i       (rsp_data[u*DataW +: DataW]),
+          .prom_data_i      (prom_data[u*PromDataW +: PromDataW]),
           .res_ready_i      (vu_res_pop[u]),
           .shadow_free_o    (vu_shadow_free[u]),
           .idle_o           (vu_idle[u]),
@@ -265,7 +263,7 @@ module rbcvr_top #(
           .req_y_o          (vu_req_y[u*CellW +: CellW]),
           .req_z_o          (vu_req_z[u*CellW +: CellW]),
           .rsp_ready_o      (rsp_ready),
-          .prom_addr_o      (prom_addr[u*PromAw +: PromAw]),
+          .prom_addr_o      (prom_addr[u*PromAddrW +: PromAddrW]),
           .res_valid_o      (vu_res_valid[u]),
           .res_id_o         (res_id),
           .res_acc_o        (res_acc),
@@ -284,7 +282,7 @@ module rbcvr_top #(
           .opaque_i(res_opaque),
           .landed_i(res_landed),
           .count_i (res_count),
-          .word_o  (vu_res_word[u*WordW +: WordW])
+          .word_o  (vu_res_word[u*DataW +: DataW])
         );
         // The unit takes every response (rsp_ready_o is constant 1).
         wire unused_rsp_ready = rsp_ready;
@@ -297,18 +295,18 @@ module rbcvr_top #(
         assign vu_req_x[u*CellW +: CellW] = {CellW{1'b0}};
         assign vu_req_y[u*CellW +: CellW] = {CellW{1'b0}};
         assign vu_req_z[u*CellW +: CellW] = {CellW{1'b0}};
-        assign prom_addr[u*PromAw +: PromAw] = {PromAw{1'b0}};
+        assign prom_addr[u*PromAddrW +: PromAddrW] = {PromAddrW{1'b0}};
         assign vu_res_valid[u] = 1'b0;
-        assign vu_res_word[u*WordW +: WordW] = {WordW{1'b0}};
+        assign vu_res_word[u*DataW +: DataW] = {DataW{1'b0}};
         assign vu_err[u] = 1'b0;
-        wire unused_slot = ^{vu_wr_valid[u], vu_req_ready[u], vu_res_pop[u], prom_data[u*PromDw +: PromDw],
-                             rsp_valid[u], rsp_data[u*WordW +: WordW]};
+        wire unused_slot = ^{vu_wr_valid[u], vu_req_ready[u], vu_res_pop[u], prom_data[u*PromDataW +: PromDataW],
+                             rsp_valid[u], rsp_data[u*DataW +: DataW]};
       end
     end
   endgenerate
 
-  assign prom0_addr_o = prom_addr[0 +: PromAw];
-  assign prom1_addr_o = prom_addr[PromAw +: PromAw];
+  assign prom0_addr_o = prom_addr[0 +: PromAddrW];
+  assign prom1_addr_o = prom_addr[PromAddrW +: PromAddrW];
   assign dbg_vu_err_o = vu_err;
   assign dbg_vu_idle_o = vu_idle;
 endmodule

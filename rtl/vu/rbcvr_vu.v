@@ -10,32 +10,34 @@
 //   rbcvr_prom_if    weight address D8|g|b|a
 //   rbcvr_grey_proc  stages G0..G3, retire, rbcvr_mul8r
 //   rbcvr_vu_result  result register and handshake
+`include "rbcvr_vu_defs.vh"
+
 module rbcvr_vu (
   input  wire        clk_i,
   input  wire        rst_ni,
   input  wire        wr_valid_i,
-  input  wire [6:0]  wr_addr_i,
-  input  wire [31:0] wr_data_i,
+  input  wire [`RBCVR_REG_ADDR_W-1:0]  wr_addr_i,
+  input  wire [`RBCVR_DATA_W-1:0]      wr_data_i,
   input  wire        req_ready_i,
   input  wire        rsp_valid_i,
-  input  wire [31:0] rsp_data_i,
-  input  wire [7:0]  prom_data_i,
+  input  wire [`RBCVR_ELEM_W-1:0]      rsp_data_i,
+  input  wire [`RBCVR_PROM_DATA_W-1:0] prom_data_i,
   input  wire        res_ready_i,
   output wire        shadow_free_o,
   output wire        idle_o,
   output wire        req_valid_o,
-  output wire [31:0] req_addr_o,
-  output wire [7:0]  req_x_o,
-  output wire [7:0]  req_y_o,
-  output wire [7:0]  req_z_o,
+  output wire [`RBCVR_ADDR_W-1:0]      req_addr_o,
+  output wire [`RBCVR_CELL_W-1:0]      req_x_o,
+  output wire [`RBCVR_CELL_W-1:0]      req_y_o,
+  output wire [`RBCVR_CELL_W-1:0]      req_z_o,
   output wire        rsp_ready_o,
-  output wire [19:0] prom_addr_o,
+  output wire [`RBCVR_PROM_ADDR_W-1:0] prom_addr_o,
   output wire        res_valid_o,
-  output wire [31:0] res_id_o,
-  output wire [79:0] res_acc_o,    // {acc3, acc2, acc1, acc0}, 20 bits each
-  output wire [7:0]  res_opaque_o,
+  output wire [`RBCVR_DATA_W-1:0]      res_id_o,
+  output wire [`RBCVR_RES_ACC_W-1:0]   res_acc_o,    // {acc3, acc2, acc1, acc0}
+  output wire [`RBCVR_GREY_W-1:0]      res_opaque_o,
   output wire        res_landed_o,
-  output wire [59:0] res_count_o,  // {full, below, discarded, empty, visited}, 12 bits each
+  output wire [`RBCVR_RES_COUNT_W-1:0] res_count_o,  // {full, below, discarded, empty, visited}
   output wire        err_mult_hazard_o,
   output wire        err_protocol_o
 );

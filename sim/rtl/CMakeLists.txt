@@ -11,7 +11,7 @@ target_link_libraries(rbcvr_rtl PUBLIC rbcvr_sim)
 rbcvr_warnings(rbcvr_rtl)
 # The board's PROMs load the generator's image at run time (prom_image.hpp).
 target_compile_definitions(rbcvr_rtl PRIVATE RBCVR_WEIGHTS_HEX="${RBCVR_WEIGHTS_HEX}")
-add_dependencies(rbcvr_rtl weight_prom)
+add_dependencies(rbcvr_rtl weight_prom regmap)
 target_compile_options(rbcvr_rtl PRIVATE -Wno-unknown-pragmas)
 
 # Every module of the unit (rbcvr_vu_pkg.vh is found through INCLUDE_DIRS,

@@ -26,6 +26,6 @@ foreach(cfg "Vrbcvr_cache_device;" "Vrbcvr_cache_device_short;-GShortTag=1"
   list(GET cfg 1 param)
   rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_cache_device
     SOURCES ${RBCVR_RTL_CACHE_DEVICE_DIR}/rbcvr_cache_device.v ${RBCVR_RTL_BOARD_CACHE_SOURCES}
-    INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
+    INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/rtl/vu ${PROJECT_SOURCE_DIR}/rtl/pci ${RBCVR_RTL_BOARD_CACHE_DIR} ${PROJECT_SOURCE_DIR}/rtl/lib
     ARGS +define+RBCVR_OBSERVE ${param})
 endforeach()
