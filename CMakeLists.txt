@@ -74,18 +74,21 @@ rbcvr_layer(formats    DIR host_sw/formats  DEPS common PRIVATE_LIBS NIFTI::nift
 
 rbcvr_layer(preprocess DIR host_sw/preprocess DEPS formats common)
 target_link_libraries(rbcvr_preprocess PUBLIC glm::glm)
-rbcvr_layer(vu         DIR host_sw/vu       DEPS tables formats common)
-rbcvr_layer(render     DIR host_sw/render   DEPS vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+# The door every model is reached through (registry, options, stats, checks),
+# and the golden model behind it.
+rbcvr_layer(backend    DIR host_sw/backend  DEPS tables formats common)
+rbcvr_layer(golden     DIR host_sw/golden   DEPS backend tables formats common)
+rbcvr_layer(render     DIR host_sw/render   DEPS backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
 target_link_libraries(rbcvr_render PUBLIC glm::glm)
-rbcvr_layer(ref        DIR host_sw/ref      DEPS render vu tables formats common)
-rbcvr_layer(perf       DIR host_sw/perf     DEPS render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
-rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+rbcvr_layer(ref        DIR host_sw/ref      DEPS render backend tables formats common)
+rbcvr_layer(perf       DIR host_sw/perf     DEPS render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # host_sw/scale: the MPI layer (docs/scale.md): the world of ranks,
 # the dynamic work queue, a frame's blocks over ranks. Optional: without MPI
 # it is a one-process stub of the same interface.
 find_package(MPI COMPONENTS CXX QUIET)
 option(RBCVR_MPI "Build the MPI layer with MPI when it is found (off: one process always)" ON)
-rbcvr_layer(scale      DIR host_sw/scale    DEPS vu tables formats common)
+rbcvr_layer(scale      DIR host_sw/scale    DEPS backend tables formats common)
 if(RBCVR_MPI AND MPI_CXX_FOUND)
   target_link_libraries(rbcvr_scale PRIVATE MPI::MPI_CXX)
   target_compile_definitions(rbcvr_scale PRIVATE RBCVR_HAVE_MPI=1)
@@ -97,11 +100,16 @@ endif()
 rbcvr_layer(hls        DIR hls)
 # hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.
 target_compile_options(rbcvr_hls PRIVATE -Wno-unknown-pragmas)
-# sim/: where the models meet (drivers, the clock loop, the hls back ends,
-# the clocked system model); sim/rtl adds the Verilated RTL.
-rbcvr_layer(sim        DIR sim              DEPS hls perf render vu tables formats common)
-file(APPEND ${RBCVR_LAYERS_FILE} "sim/rtl: sim sim/pci hls host_sw/perf host_sw/render host_sw/vu tables host_sw/formats host_sw/common\n")
-file(APPEND ${RBCVR_LAYERS_FILE} "sim/pci: sim hls host_sw/perf host_sw/render host_sw/vu tables host_sw/formats host_sw/common\n")
+# sim/: where the models meet. Its root holds what every model's harness
+# shares (the clock loop, the register driver, the memories, the PROM, the
+# chunked back end of a unit alone); a folder per model harness: sim/hls (the
+# HLS units' back ends and the clocked system model), sim/pci (the PCI bus
+# models and monitor, plain C++), sim/rtl (the Verilated RTL, its own CMake
+# file, built only with Verilator).
+rbcvr_layer(sim        DIR sim              DEPS hls perf render golden backend tables formats common)
+rbcvr_layer(sim_hls    DIR sim/hls          DEPS sim hls perf render golden backend tables formats common)
+rbcvr_layer(sim_pci    DIR sim/pci          DEPS formats common)
+file(APPEND ${RBCVR_LAYERS_FILE} "sim/rtl: sim sim/hls sim/pci hls host_sw/perf host_sw/render host_sw/golden host_sw/backend tables host_sw/formats host_sw/common\n")
 file(APPEND ${RBCVR_LAYERS_FILE} "host_sw/cli: *\ntests: *\n")
 
 # The one register map (rtl/regmap/rbcvr_regmap.json): every build runs the
@@ -118,6 +126,7 @@ add_custom_target(regmap
   COMMENT "Register map: rtl/regmap/rbcvr_regmap.json -> C++ and Verilog" VERBATIM)
 add_dependencies(rbcvr_hls regmap)
 add_dependencies(rbcvr_sim regmap)
+add_dependencies(rbcvr_sim_pci regmap)
 
 # The weight PROM, computed by its definition (tables/) and written at build
 # time as a $readmemh file for the RTL and as raw bytes.
@@ -139,7 +148,7 @@ endif()
 # that registers itself, compiled straight into the executable.
 file(GLOB RBCVR_CLI_SOURCES CONFIGURE_DEPENDS host_sw/cli/*.cpp)
 add_executable(rbcvr ${RBCVR_CLI_SOURCES})
-target_link_libraries(rbcvr PRIVATE rbcvr_sim rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale CLI11::CLI11
+target_link_libraries(rbcvr PRIVATE rbcvr_sim_hls rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET rbcvr_rtl)
   target_link_libraries(rbcvr PRIVATE rbcvr_rtl)

@@ -21,7 +21,7 @@
 
 #include "host_sw/common/error.hpp"
 #include "host_sw/common/parallel.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "sim/clock_loop.hpp"
 #include "sim/ideal_memory.hpp"
 

@@ -4,7 +4,7 @@ include(GoogleTest)
 # The suites' shared fixtures, compiled once: an OBJECT library, so that
 # every suite links all of it (and its backend registration) whole.
 add_library(rbcvr_test_support OBJECT support.cpp)
-target_link_libraries(rbcvr_test_support PUBLIC rbcvr_sim rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study
+target_link_libraries(rbcvr_test_support PUBLIC rbcvr_sim_hls rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study
   GTest::gtest nlohmann_json::nlohmann_json NIFTI::niftiio)
 target_compile_definitions(rbcvr_test_support PUBLIC
   RBCVR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -13,7 +13,7 @@
 #include "host_sw/perf/cache_model.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/common/error.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 #include "host_sw/render/compose.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/common/error.hpp"

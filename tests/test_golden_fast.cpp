@@ -11,8 +11,8 @@
 #include <random>
 
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/golden_fast.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_fast.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "host_sw/render/render.hpp"
 #include "tables/weight_table.hpp"
 

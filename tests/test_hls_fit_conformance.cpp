@@ -9,8 +9,8 @@
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/vu_backend.hpp"
-#include "sim/hls_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
+#include "sim/hls/hls_backend.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/support.hpp"
 

@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "hls/vu.hpp"
-#include "sim/hls_backend.hpp"
+#include "sim/hls/hls_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

@@ -8,8 +8,8 @@
 
 #include "host_sw/render/camera.hpp"
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/golden_vu.hpp"
-#include "sim/hls_backend.hpp"
+#include "host_sw/golden/golden_vu.hpp"
+#include "sim/hls/hls_backend.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "tests/support.hpp"
 #include "tables/weight_table.hpp"

@@ -5,10 +5,10 @@
 
 #include "host_sw/perf/cache_model.hpp"
 #include "host_sw/common/file_io.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "tests/support.hpp"
 #include "host_sw/formats/vector_files.hpp"
-#include "sim/system_model.hpp"
+#include "sim/hls/system_model.hpp"
 #include "sim/reg_driver.hpp"
 #include "tables/weight_table.hpp"
 

@@ -3,10 +3,10 @@
 // stepping in the same clock on different rays without interfering.
 #include <gtest/gtest.h>
 
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "hls/vu.hpp"
 #include "sim/clock_loop.hpp"
-#include "sim/hls_backend.hpp"
+#include "sim/hls/hls_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

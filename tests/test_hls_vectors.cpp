@@ -5,11 +5,11 @@
 
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/common/file_io.hpp"
-#include "host_sw/vu/golden_vu.hpp"
-#include "sim/hls_backend.hpp"
+#include "host_sw/golden/golden_vu.hpp"
+#include "sim/hls/hls_backend.hpp"
 #include "tests/support.hpp"
 #include "host_sw/formats/vector_files.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

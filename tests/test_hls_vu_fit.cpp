@@ -16,7 +16,7 @@
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "sim/clock_loop.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/rtl/random_vu_stimulus.hpp"

@@ -98,14 +98,14 @@ void write(const fs::path& p, const std::string& text) {
 TEST(Layers, EveryIncludeFollowsTheAllowedArrows) {
   const Layers layers = read_layers(RBCVR_LAYERS_FILE);
   // The file names the layers the architecture promises.
-  for (const char* l : {"host_sw/common", "host_sw/formats", "host_sw/preprocess", "host_sw/vu", "host_sw/render",
-                        "host_sw/ref", "host_sw/perf", "host_sw/cli", "hls", "sim", "tables"})
+  for (const char* l : {"host_sw/common", "host_sw/formats", "host_sw/preprocess", "host_sw/backend", "host_sw/golden", "host_sw/render",
+                        "host_sw/ref", "host_sw/perf", "host_sw/cli", "hls", "sim", "sim/hls", "sim/pci", "tables"})
     EXPECT_TRUE(layers.uses.count(l)) << l;
   EXPECT_TRUE(layers.uses.at("hls").empty()) << "hls/ includes nothing outside hls/";
   for (const auto& kv : layers.uses)
     if (kv.first.rfind("host_sw/", 0) == 0 && kv.first != "host_sw/cli") {
       EXPECT_FALSE(kv.second.count("hls")) << kv.first;
-      EXPECT_FALSE(kv.second.count("sim")) << kv.first;
+      for (const std::string& used : kv.second) EXPECT_NE(used.rfind("sim", 0), 0u) << kv.first << " uses " << used;
     }
   EXPECT_EQ(layers.uses.at("tables"), std::set<std::string>{"host_sw/common"});
   for (const std::string& v : check_includes(RBCVR_SOURCE_DIR, layers)) ADD_FAILURE() << v;
@@ -122,7 +122,7 @@ TEST(Layers, CheckCatchesPlantedViolations) {
   // include name, and common reaching up into render.
   write(root / "host_sw/render/camera.cpp", "#include \"sim/clock_loop.hpp\"\n");
   write(root / "hls/vu.cpp", "#include \"host_sw/common/error.hpp\"\n");
-  write(root / "host_sw/vu/golden.cpp", "#include \"error.hpp\"\n");
+  write(root / "host_sw/golden/golden.cpp", "#include \"error.hpp\"\n");
   write(root / "host_sw/common/file_io.cpp", "#include \"host_sw/render/camera.cpp\"\n");
   const auto v = check_includes(root, layers);
   const std::string all = [&] {
@@ -137,7 +137,7 @@ TEST(Layers, CheckCatchesPlantedViolations) {
   EXPECT_NE(all.find("hls/vu.cpp:1: \"host_sw/common/error.hpp\": layer hls may not include layer host_sw/common"),
             std::string::npos)
       << all;
-  EXPECT_NE(all.find("host_sw/vu/golden.cpp:1: \"error.hpp\" is not a path from the repository root"),
+  EXPECT_NE(all.find("host_sw/golden/golden.cpp:1: \"error.hpp\" is not a path from the repository root"),
             std::string::npos)
       << all;
   EXPECT_NE(all.find("layer host_sw/common may not include layer host_sw/render"), std::string::npos) << all;

@@ -5,18 +5,18 @@
 #include <cmath>
 #include <filesystem>
 
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 #include "host_sw/render/camera.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/common/error.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "host_sw/ref/metrics.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/ref/ref_compare.hpp"
 #include "host_sw/ref/ref_renderer.hpp"
 #include "host_sw/render/render.hpp"
 #include "tests/support.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

@@ -10,11 +10,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/common/error.hpp"
 #include "host_sw/common/file_io.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/render/render.hpp"
 #include "tests/support.hpp"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/image_io.hpp"
 #include "host_sw/formats/rbc_format.hpp"

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 #include "host_sw/render/camera.hpp"
 #include "host_sw/preprocess/classify.hpp"
 #include "host_sw/preprocess/encoder.hpp"
@@ -25,7 +25,7 @@
 #include "host_sw/ref/ref_renderer.hpp"
 #include "host_sw/preprocess/shade.hpp"
 #include "tests/support.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

@@ -14,7 +14,7 @@
 #include "host_sw/perf/timing_model.hpp"
 #include "host_sw/render/render.hpp"
 #include "host_sw/study/sweep.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tables/weight_table.hpp"
 
 namespace rbcvr {

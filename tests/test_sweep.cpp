@@ -9,7 +9,7 @@
 
 #include "host_sw/common/error.hpp"
 #include "host_sw/study/sweep.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tests/support.hpp"
 
 namespace rbcvr {

@@ -2,13 +2,18 @@
 // encoding and every model's per-ray results must reproduce them byte for byte.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/common/file_io.hpp"
-#include "sim/hls_backend.hpp"
+#include "sim/hls/hls_backend.hpp"
+#include "sim/rtl/all_backends.hpp"
 #include "host_sw/formats/nifti_io.hpp"
 #include "tests/support.hpp"
 #include "host_sw/formats/vector_files.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;
@@ -79,12 +84,26 @@ TEST_P(FrameVectors, BackendReproducesResults) {
   }
 }
 
-// Every back end behind the VuBackend interface meets the same vectors.
+// Every back end behind the VuBackend interface meets the same vectors: the
+// suite runs over the registry's names, so a new back end is tested the day it
+// is registered. The RTL ones run in tests/rtl (they need Verilator).
+std::vector<std::string> registered_non_rtl_backends() {
+  register_all_backends();
+  std::vector<std::string> names;
+  for (const std::string& n : backend_names())
+    if (n.rfind("rtl", 0) != 0) names.push_back(n);
+  return names;
+}
+
+TEST(Conformance, TheSuiteCoversEveryModelOutsideTheRtl) {
+  const auto names = registered_non_rtl_backends();
+  for (const char* n : {"golden", "golden-readable", "golden-scalar", "hls", "hls-fit", "hls-system"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+}
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, FrameVectors,
                          ::testing::Combine(::testing::Values("surface", "mip", "mixed", "blend"),
-                                            ::testing::Values("golden", "golden-readable", "golden-scalar", "hls", "hls-fit",
-                                                              "hls-system"),
+                                            ::testing::ValuesIn(registered_non_rtl_backends()),
                                             ::testing::Bool()),
                          [](const auto& info) {
                            std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param) +

@@ -17,7 +17,7 @@
 #include "host_sw/common/error.hpp"
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "sim/rtl/lockstep.hpp"
 #include "tables/weight_table.hpp"
 

@@ -12,7 +12,7 @@
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/scale/work_queue.hpp"
 #include "host_sw/scale/world.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "sim/rtl/rtl_system.hpp"
 #include "tables/weight_table.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "host_sw/common/params.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 
 namespace rbcvr::cli {
 

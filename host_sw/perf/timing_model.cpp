@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "host_sw/common/error.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "host_sw/common/parallel.hpp"
 
 namespace rbcvr {

@@ -9,7 +9,7 @@
 #include "host_sw/render/camera.hpp"
 #include "host_sw/formats/frame_store.hpp"
 #include "host_sw/formats/rbc_format.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 
 namespace rbcvr {
 

@@ -11,7 +11,7 @@
 #pragma once
 #include <memory>
 
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 
 namespace rbcvr::scale {
 

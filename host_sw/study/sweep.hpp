@@ -18,7 +18,7 @@
 #include "host_sw/ref/ref_renderer.hpp"
 #include "host_sw/render/camera.hpp"
 #include "host_sw/render/render.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 
 namespace rbcvr {
 

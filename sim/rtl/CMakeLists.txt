@@ -7,7 +7,7 @@ file(GLOB RBCVR_RTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rbcvr_rtl STATIC ${RBCVR_RTL_SOURCES})
 # Includes by path from the repository root ("hls/vu.hpp", "sim/rtl/rtl_vu.hpp").
 target_include_directories(rbcvr_rtl PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rbcvr_rtl PUBLIC rbcvr_sim)
+target_link_libraries(rbcvr_rtl PUBLIC rbcvr_sim_hls rbcvr_sim_pci)
 rbcvr_warnings(rbcvr_rtl)
 # The board's PROMs load the generator's image at run time (prom_image.hpp).
 target_compile_definitions(rbcvr_rtl PRIVATE RBCVR_WEIGHTS_HEX="${RBCVR_WEIGHTS_HEX}")

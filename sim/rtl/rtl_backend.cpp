@@ -4,7 +4,7 @@
 #include <string>
 
 #include "host_sw/common/error.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "sim/chunked_backend.hpp"
 #include "sim/rtl/rtl_system.hpp"
 #include "sim/rtl/rtl_vu.hpp"

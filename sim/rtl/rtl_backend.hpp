@@ -1,4 +1,4 @@
-// The Verilog RTL behind the VuBackend door (host_sw/vu/vu_backend.hpp):
+// The Verilog RTL behind the VuBackend door (host_sw/backend/vu_backend.hpp):
 //   "rtl"     the whole card (sim/rtl/rtl_system.hpp): one or two RTL VUs
 //             (--vus), the cache controller and the PCI unit on a simulated
 //             PCI bus with the host, host memory, arbiter and monitor; ray

@@ -10,12 +10,12 @@
 #include "host_sw/perf/cache_model.hpp"
 #include "host_sw/render/camera.hpp"
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/perf/timing_model.hpp"
-#include "sim/system_model.hpp"
-#include "sim/hls_backend.hpp"
+#include "sim/hls/system_model.hpp"
+#include "sim/hls/hls_backend.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

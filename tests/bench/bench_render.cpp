@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/render/render.hpp"

@@ -2,7 +2,7 @@
 // rays/s of wall time) and the modeled frame time at 33 MHz, ray set-up and
 // result traffic on the bus included, beside the paper's 568 ms, the
 // transaction-level model (host_sw/perf/timing_model.hpp), the clocked system
-// model (sim/system_model.hpp) and the PCI bandwidth bounds, on the paper's
+// model (sim/hls/system_model.hpp) and the PCI bandwidth bounds, on the paper's
 // figure 14a view: ch2, rbcvr table1's far view (far_view()), 256x256 rays,
 // step 0.95, rmax 3, T 40, L 4, every material opaque. Each frame runs once
 // (Iterations(1)); docs/rtl.md quotes the numbers.
@@ -24,7 +24,7 @@
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "sim/rtl/rtl_system.hpp"
-#include "sim/system_model.hpp"
+#include "sim/hls/system_model.hpp"
 #include "tables/weight_table.hpp"
 
 using namespace rbcvr;

@@ -11,7 +11,7 @@
 #include "host_sw/preprocess/encoder.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/render/camera.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "sim/rtl/rtl_system.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/support.hpp"

@@ -1,5 +1,5 @@
 // Clocks of the whole RTL card against the clocked system model
-// (sim/system_model.hpp) on the same frames. docs/rtl.md explains the
+// (sim/hls/system_model.hpp) on the same frames. docs/rtl.md explains the
 // relation asserted here:
 //  - what both model the same way is equal: with one VU the request stream
 //    is the unit's own, so fetches, hits and misses are equal exactly; a hit
@@ -20,7 +20,7 @@
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/perf/cache_model.hpp"
 #include "sim/rtl/rtl_system.hpp"
-#include "sim/system_model.hpp"
+#include "sim/hls/system_model.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/support.hpp"
 

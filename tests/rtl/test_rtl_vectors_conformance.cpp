@@ -10,9 +10,10 @@
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/support.hpp"
+#include "tests/rtl/rtl_support.hpp"
 
 using namespace rbcvr;
 
@@ -54,9 +55,12 @@ TEST_P(RtlConformance, BackendReproducesResults) {
   }
 }
 
+// Over the registry's RTL names, so a new RTL back end is tested the day it is
+// registered.
+
 INSTANTIATE_TEST_SUITE_P(RtlBackends, RtlConformance,
                          ::testing::Combine(::testing::Values("surface", "mip", "mixed", "blend"),
-                                            ::testing::Values("rtl", "rtl-vu"), ::testing::Bool()),
+                                            ::testing::ValuesIn(test::registered_rtl_backends()), ::testing::Bool()),
                          [](const auto& info) {
                            std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param) +
                                               (std::get<2>(info.param) ? "_noskip" : "_skip");

@@ -13,7 +13,7 @@
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/preprocess/encoder.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "sim/clock_loop.hpp"
 #include "sim/rtl/rtl_vu.hpp"
 #include "sim/rtl/rtl_vu_fit.hpp"

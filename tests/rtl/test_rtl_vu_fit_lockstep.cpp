@@ -13,7 +13,7 @@
 #include "hls/vu_fit.hpp"
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "sim/clock_loop.hpp"
 #include "sim/rtl/lockstep.hpp"
 #include "tables/weight_table.hpp"

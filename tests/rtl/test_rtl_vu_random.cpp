@@ -8,7 +8,7 @@
 
 #include <random>
 
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "sim/rtl/lockstep.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/rtl/random_vu_stimulus.hpp"

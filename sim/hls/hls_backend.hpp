@@ -4,14 +4,14 @@
 //                 over host threads in chunks, one unit per chunk
 //                 (sim/chunked_backend.hpp);
 //   "hls-fit"     the same for hls::VuFit<2>, the twin of the board's VU;
-//   "hls-system"  the clocked system model (sim/system_model.hpp): 1 or 2
+//   "hls-system"  the clocked system model (sim/hls/system_model.hpp): 1 or 2
 //                 units, the Manhattan cache and PCI line fills, with clocks,
 //                 hits, misses and bus cycles in the returned RunStats.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 #include "sim/chunked_backend.hpp"
 #include "sim/ideal_memory.hpp"
 

@@ -1,4 +1,4 @@
-#include "host_sw/vu/vu_backend.hpp"
+#include "host_sw/backend/vu_backend.hpp"
 
 #include <map>
 

@@ -1,10 +1,10 @@
-#include "host_sw/vu/golden_backend.hpp"
+#include "host_sw/golden/golden_backend.hpp"
 
 #include <string>
 
 #include "host_sw/common/parallel.hpp"
-#include "host_sw/vu/golden_fast.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_fast.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 
 namespace rbcvr {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/hls_backend.hpp"
+#include "sim/hls/hls_backend.hpp"
 
 #include <algorithm>
 #include <string>
@@ -7,7 +7,7 @@
 #include "hls/vu_fit.hpp"
 #include "host_sw/common/error.hpp"
 #include "sim/chunked_backend.hpp"
-#include "sim/system_model.hpp"
+#include "sim/hls/system_model.hpp"
 
 namespace rbcvr::sim {
 

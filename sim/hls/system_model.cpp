@@ -1,4 +1,4 @@
-#include "sim/system_model.hpp"
+#include "sim/hls/system_model.hpp"
 
 #include <algorithm>
 

@@ -1,11 +1,11 @@
-#include "host_sw/vu/golden_fast.hpp"
+#include "host_sw/golden/golden_fast.hpp"
 
 #include <algorithm>
 #include <atomic>
 
 #include "host_sw/common/error.hpp"
 #include "host_sw/common/parallel.hpp"
-#include "host_sw/vu/golden_vu.hpp"
+#include "host_sw/golden/golden_vu.hpp"
 #include "tables/weight_table.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__)
