@@ -100,6 +100,10 @@ target_compile_options(rbcvr_hls PRIVATE -Wno-unknown-pragmas)
 # sim/: where the models meet (drivers, the clock loop, the hls back ends,
 # the clocked system model); sim/rtl adds the Verilated RTL.
 rbcvr_layer(sim        DIR sim              DEPS hls perf render vu tables formats common)
+# host_sw/view: the web page of `rbcvr view` (docs/view.md); it finds the page's
+# sources (web/) in this source tree when nothing else is given.
+rbcvr_layer(view       DIR host_sw/view     DEPS study preprocess ref perf render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(rbcvr_view PRIVATE RBCVR_VIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(APPEND ${RBCVR_LAYERS_FILE} "sim/rtl: sim sim/pci hls host_sw/perf host_sw/render host_sw/vu tables host_sw/formats host_sw/common\n")
 file(APPEND ${RBCVR_LAYERS_FILE} "sim/pci: sim hls host_sw/perf host_sw/render host_sw/vu tables host_sw/formats host_sw/common\n")
 file(APPEND ${RBCVR_LAYERS_FILE} "host_sw/cli: *\ntests: *\n")
@@ -124,7 +128,7 @@ endif()
 # that registers itself, compiled straight into the executable.
 file(GLOB RBCVR_CLI_SOURCES CONFIGURE_DEPENDS host_sw/cli/*.cpp)
 add_executable(rbcvr ${RBCVR_CLI_SOURCES})
-target_link_libraries(rbcvr PRIVATE rbcvr_sim rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale CLI11::CLI11
+target_link_libraries(rbcvr PRIVATE rbcvr_sim rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale rbcvr_view CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET rbcvr_rtl)
   target_link_libraries(rbcvr PRIVATE rbcvr_rtl)

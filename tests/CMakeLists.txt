@@ -36,6 +36,7 @@ if(RBCVR_BUILD_BENCHMARKS)
   endforeach()
 endif()
 
+add_subdirectory(view)  # rbcvr view: the page's data, and the page in chromium (label view)
 # The same commands on two MPI ranks (registered only with MPI and mpirun).
 add_subdirectory(scale)
 add_subdirectory(docs)

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <glm/glm.hpp>
+
 #include "host_sw/render/camera.hpp"
 #include "host_sw/cli/command.hpp"
 #include "host_sw/cli/options.hpp"
@@ -38,6 +40,7 @@ struct RenderArgs {
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
   CLI::Option* fov_option = nullptr;  // given or not: NaN is refused, not taken as "unset"
   int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax, repeat = 1;
+  int orbit = 0;  // > 0: that many frames around the target, -o is their directory
 };
 
 glm::dvec3 parse_vec3(const std::string& flag, const std::string& text) {
@@ -101,8 +104,35 @@ void export_vectors(const std::string& dir, const LoadedScene& scene, const Rend
   write_vectors(dir, tv);
 }
 
+// --orbit N: frame k of N in DIR/frame_%04d.png.
+std::string orbit_frame_path(const std::string& dir, int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", k);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+// The eye of orbit frame k of n: the given eye turned about the up axis through
+// the target by k/n of a turn, so distance and height above the target stay.
+Camera orbit_camera(const Camera& c, int k, int n) {
+  if (k % n == 0) return c;  // frame 0 is exactly the camera asked for, not a rounding of it
+  const double angle = 2 * M_PI * k / n;
+  const glm::dvec3 axis = glm::normalize(c.up), v = c.eye - c.target;
+  // Rodrigues' rotation of v about the unit axis.
+  const glm::dvec3 r = v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) +
+                       axis * glm::dot(axis, v) * (1 - std::cos(angle));
+  Camera out = c;
+  out.eye = c.target + r;
+  validate_camera(out);
+  return out;
+}
+
 // The files a run writes, so each can be checked against the inputs before any work.
 std::vector<std::string> output_paths(const RenderArgs& a) {
+  if (a.orbit > 0) {
+    std::vector<std::string> out;
+    for (int k = 0; k < a.orbit; ++k) out.push_back(orbit_frame_path(a.out_png, k));
+    return out;
+  }
   std::vector<std::string> out{a.out_png};
   if (a.compare_ref) {
     out.push_back(diff_png_path(a.out_png));
@@ -116,6 +146,10 @@ std::vector<std::string> output_paths(const RenderArgs& a) {
 }
 
 int run_render(const RenderArgs& a) {
+  if (a.orbit > 0 && (a.compare_ref || !a.save_frames.empty() || !a.stats.empty() || !a.export_dir.empty() ||
+                      a.repeat > 1))
+    throw Error("--orbit " + std::to_string(a.orbit) + " writes only the frames: --compare-ref, --save-frames, "
+                "--stats, --export-vectors and --repeat are for one frame");
   // Every output goes to a temporary, renamed when the whole run succeeded.
   OutputTransaction outputs({a.source, a.classify.labels});
   {
@@ -156,6 +190,19 @@ int run_render(const RenderArgs& a) {
   bo.trace_path = scale::rank_path(bo.trace_path);
   auto backend = scale::split_over_ranks(make_backend(a.backend.name, bo), req.rays.block);
   RenderOutput out;
+  if (a.orbit > 0) {
+    make_dirs(a.out_png);
+    for (int k = 0; k < a.orbit; ++k) {
+      RenderRequest rk = req;
+      rk.camera = orbit_camera(req.camera, k, a.orbit);
+      render_timed(scene.image, rk, *backend, 1, out);
+      if (scale::is_root()) write_png(orbit_frame_path(a.out_png, k), compose(out.frames, co));
+    }
+    if (!scale::is_root()) return 0;
+    outputs.commit();
+    std::printf("rendered %d orbit frames -> %s\n", a.orbit, orbit_frame_path(a.out_png, 0).c_str());
+    return 0;
+  }
   const RenderTiming timing = render_timed(scene.image, req, *backend, a.repeat, out);
   if (!scale::is_root()) return 0;
   const Image8 screen = compose(out.frames, co);
@@ -228,6 +275,10 @@ const Registration reg(
           ->capture_default_str();
       sub.add_option("--export-vectors", a->export_dir, "write frame.json, rays.bin, results.bin to DIR");
       sub.add_option("--save-frames", a->save_frames, "save the per-material frames for rbcvr compose");
+      sub.add_option("--orbit", a->orbit,
+                     "render N frames on a circle about the up axis through the target (the eye's distance and "
+                     "height kept); -o is then a directory of frame_0000.png ...")
+          ->check(CLI::Range(1, 3600));
       add_rmax(sub, a->rmax);
       add_classify(sub, a->classify);
       add_shading(sub, a->shading);
