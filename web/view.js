@@ -377,7 +377,8 @@
     const A = D.area;
     show("area", "area");
     $("area-info").textContent = "Budgets: " + Object.keys(A.parts).map((p) => p + " " + A.parts[p].clbs + " CLBs, " +
-      A.parts[p].io + " I/O").join("; ") + "; the gate is " + 100 * A.gate + " % of either (" + A.source + ").";
+      A.parts[p].io + " I/O").join("; ") + "; the gate is " + 100 * A.gate + " % of the CLBs (I/O above it is a warning). " +
+      "The bar's mark is the gate (" + A.source + ").";
     const t = $("area-table");
     const head = el("tr");
     for (const h of ["device", "part", "CLBs", "", "I/O", "", "status"]) head.appendChild(el("th", {}, h));
@@ -395,8 +396,11 @@
     api.area = [];
     for (const d of A.devices) {
       const P = A.parts[d.part];
-      const status = d.clb > P.clbs || d.io > P.io ? "over the part" : d.clb > A.gate * P.clbs || d.io > A.gate * P.io
-        ? "fits, over the " + 100 * A.gate + " % gate" : "fits";
+      // As rbcvr area --check: over the part or above the CLB gate fails; I/O
+      // above the same fraction is a warning (docs/area.md, "Budget").
+      const status = d.clb > P.clbs || d.io > P.io ? "over the part"
+        : d.clb > A.gate * P.clbs ? "fits the part, above the " + 100 * A.gate + " % CLB gate"
+        : d.io > A.gate * P.io ? "within the gate (I/O above " + 100 * A.gate + " %: a warning)" : "within the gate";
       const tr = el("tr", { "data-device": d.name });
       tr.appendChild(el("td", {}, d.name));
       tr.appendChild(el("td", {}, d.part));
@@ -428,6 +432,42 @@
     api.walk = { frames: W.length, go: go };
   }
 
-  if (!sections.length) $("empty").hidden = false;
-  api.ready = true;
+  // ---- The source volume with NiiVue (only when rbcvr view got --volume) -----------
+  // Its scripts are added here, not in index.html, so a page without a volume
+  // asks for no missing file. NiiVue reads the NIfTI from memory
+  // (loadFromArrayBuffer): file:// forbids the fetch its URL loader does.
+  function loadScript(src) {
+    return new Promise((resolve, reject) => {
+      const s = el("script", { src: src });
+      s.onload = resolve;
+      s.onerror = () => reject(new Error("cannot load " + src));
+      document.head.appendChild(s);
+    });
+  }
+
+  async function showVolume() {
+    const V = D.volume;
+    show("volume", "volume");
+    $("volume-info").textContent = V.name + ": " + V.dims.join(" x ") + " voxels (" + V.source + ")";
+    await loadScript("lib/niivue.umd.js");
+    await loadScript("data/volume.js");
+    const bin = atob(window.RBCVR_VOLUME);
+    const bytes = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+    const nv = new niivue.Niivue({ backColor: [0, 0, 0, 1], show3Dcrosshair: false });
+    await nv.attachToCanvas($("volume-canvas"));
+    await nv.loadFromArrayBuffer(bytes.buffer, V.name);
+    nv.setSliceType(nv.sliceTypeRender);
+    document.querySelectorAll("#volume [data-slice]").forEach((b) => b.addEventListener("click", () =>
+      nv.setSliceType(b.dataset.slice === "render" ? nv.sliceTypeRender : nv.sliceTypeMultiplanar)));
+    api.volume = { dims: nv.volumes.length ? nv.volumes[0].dims.slice(1, 4) : [], niivue: nv };
+  }
+
+  if (!sections.length && !D.volume) $("empty").hidden = false;
+  if (D.volume) {
+    showVolume().then(() => { api.ready = true; },
+                      (e) => { $("volume-info").textContent += ": " + e; api.volumeError = String(e); api.ready = true; });
+  } else {
+    api.ready = true;
+  }
 })();

@@ -14,14 +14,14 @@ namespace {
 
 struct ViewArgs {
   std::vector<std::string> inputs;
-  std::string out_dir, results, plan, timeline, area, walk, web;
+  std::string out_dir, results, plan, timeline, area, walk, volume, web;
   double target_psnr = 38;
   bool no_area = false;
 };
 
 int run_view(const ViewArgs& a) {
   ViewSpec s;
-  std::vector<std::string> inputs{a.results, a.timeline, a.area};
+  std::vector<std::string> inputs{a.results, a.timeline, a.area, a.volume};
   for (const std::string& in : a.inputs) {
     std::error_code ec;
     if (std::filesystem::is_directory(in, ec)) {
@@ -39,12 +39,14 @@ int run_view(const ViewArgs& a) {
   s.timeline = a.timeline;
   s.area = a.no_area ? "" : (a.area.empty() ? default_area_file() : a.area);
   s.walk = a.walk;
+  s.volume = a.volume;
   s.web_dir = find_web_dir(a.web, "");
   const ViewSummary v = write_view(s, a.out_dir);
   outputs.commit();
-  std::printf("view: %zu runs, %zu sweep points%s, %s, %zu devices, %zu walk-through frames -> %s/index.html\n", v.runs,
-              v.points, v.plan_key.empty() ? "" : (" (plan: " + v.plan_key + ")").c_str(),
-              v.timeline ? "a timeline" : "no timeline", v.devices, v.walk_frames, a.out_dir.c_str());
+  std::printf("view: %zu runs, %zu sweep points%s, %s, %zu devices, %zu walk-through frames%s -> %s/index.html\n",
+              v.runs, v.points, v.plan_key.empty() ? "" : (" (plan: " + v.plan_key + ")").c_str(),
+              v.timeline ? "a timeline" : "no timeline", v.devices, v.walk_frames, v.volume ? ", a volume" : "",
+              a.out_dir.c_str());
   return 0;
 }
 
@@ -64,6 +66,7 @@ const Registration reg(
       sub.add_option("--area", a->area, "area JSON (default docs/area_baseline.json; or rbcvr area's PREFIX.json)");
       sub.add_flag("--no-area", a->no_area, "leave the area section out");
       sub.add_option("--walk", a->walk, "directory of frame_0000.png ... (render --orbit) played in the page");
+      sub.add_option("--volume", a->volume, "a NIfTI volume (.nii, .nii.gz) shown in 3D with NiiVue beside the frames");
       sub.add_option("--web", a->web,
                      "the page's sources with node_modules (default: $RBCVR_WEB_DIR, PREFIX/share/rbcvr/web, "
                      "the source tree's web/)");

@@ -16,6 +16,7 @@
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/frame_store.hpp"
 #include "host_sw/formats/image_io.hpp"
+#include "host_sw/formats/nifti_io.hpp"
 #include "host_sw/ref/metrics.hpp"
 #include "host_sw/ref/ref_compare.hpp"
 #include "host_sw/study/plan.hpp"
@@ -46,6 +47,10 @@ struct LibFile {
 };
 const LibFile kLibFiles[] = {{"node_modules/uplot/dist/uPlot.iife.min.js", "lib/uPlot.iife.min.js"},
                              {"node_modules/uplot/dist/uPlot.min.css", "lib/uPlot.min.css"}};
+
+// Only with --volume: NiiVue's browser bundle (a UMD script, which file://
+// loads; its ES module build would need a server).
+const LibFile kNiivue = {"node_modules/@niivue/niivue/dist/niivue.umd.js", "lib/niivue.umd.js"};
 
 json parse_json_file(const std::string& path) {
   const std::vector<uint8_t> b = read_file(path);
@@ -369,6 +374,22 @@ ViewSummary write_view(const ViewSpec& s, const std::string& out_dir) {
     sum.walk_frames = w.size();
   }
 
+  std::string volume_js;
+  if (!s.volume.empty()) {
+    if (!is_file(s.web_dir + "/" + kNiivue.from))
+      throw Error(s.web_dir + "/" + kNiivue.from + " is missing: install the page's libraries with scripts/setup.sh");
+    const std::vector<uint8_t> bytes = read_file(s.volume);
+    const RawVolume v = parse_nifti(bytes, s.volume, true);  // refuses what is not a NIfTI volume, naming it
+    const std::string name = fs::path(s.volume).filename().string();
+    data["volume"] = {{"name", name}, {"source", s.volume}, {"dims", {v.nx, v.ny, v.nz}}};
+    volume_js = "// Written by rbcvr view: the NIfTI file, base64, for NiiVue's loadFromArrayBuffer.\n"
+                "window.RBCVR_VOLUME = \"";
+    volume_js += base64(bytes);
+    volume_js += "\";\n";
+    copies.push_back({s.web_dir + "/" + kNiivue.from, kNiivue.to});
+    sum.volume = true;
+  }
+
   // Everything read and checked; now the files.
   make_dirs(out_dir);
   std::set<std::string> dirs;
@@ -381,7 +402,8 @@ ViewSummary write_view(const ViewSpec& s, const std::string& out_dir) {
   for (const auto& c : copies) copy_file(c.first, out_dir + "/" + c.second);
   write_file_atomic(out_dir + "/data/data.js", js_assign("RBCVR_DATA", data));
   write_file_atomic(out_dir + "/data/frames.js", frames_js);
-  sum.files = copies.size() + 2;
+  if (!volume_js.empty()) write_file_atomic(out_dir + "/data/volume.js", volume_js);
+  sum.files = copies.size() + 2 + (volume_js.empty() ? 0 : 1);
   return sum;
 }
 

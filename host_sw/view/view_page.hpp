@@ -34,6 +34,7 @@ struct ViewSpec {
   std::string timeline;             // `rbcvr cosim --timeline` file ("" = none)
   std::string area;                 // docs/area_baseline.json or `rbcvr area`'s JSON ("" = none)
   std::string walk;                 // directory of frame_0000.png ... (`render --orbit`)
+  std::string volume;               // a NIfTI volume shown with NiiVue beside the frames ("" = none)
   std::string web_dir;              // the page's sources (index.html, view.js, view.css, node_modules/)
 };
 
@@ -52,7 +53,7 @@ std::string read_timeline(const std::string& path);
 // What write_view wrote, for the CLI's summary line.
 struct ViewSummary {
   size_t runs = 0, points = 0, walk_frames = 0, devices = 0, files = 0;
-  bool timeline = false;
+  bool timeline = false, volume = false;
   std::string plan_key;  // the chosen point's key, "" if none
 };
 

@@ -35,12 +35,13 @@ weights=0.5,1.75,0.35,2,0
 percentile=97.5
 upscale=3
 "$B" compose "$W/runs/spheres.frames" --weights $weights --percentile $percentile --upscale $upscale -o "$W/compose.png"
-"$B" sweep --scenes ml-far --size 24 --rmax 0,3 --step 0.95,1.5 -o "$W/sweep.jsonl"
+"$B" sweep --suite "$SRC/tests/data/suite/suite.json" --scenes ml-far --size 24 --rmax 0,3 --step 0.95,1.5 -o "$W/sweep.jsonl"
 "$B" render synthetic:spheres:48 --size 48 --orbit 6 -o "$W/orbit"
 "$B" view "$W/runs" -o "$W/view" --results "$W/sweep.jsonl" --plan ml-far --target-psnr 20 \
-  --timeline "$SRC/tests/data/timeline_small.json" --walk "$W/orbit"
+  --timeline "$SRC/tests/data/timeline_small.json" --walk "$W/orbit" --volume "$SRC/tests/data/vectors/shaded.nii.gz"
 
 RBCVR_CHROMIUM=$CHROMIUM node "$SRC/tests/view/view_test.mjs" --page "$W/view/index.html" --web "$SRC/web" \
   --render-png "$W/runs/spheres.png" --compose-png "$W/compose.png" \
   --weights $weights --percentile $percentile --upscale $upscale \
-  --sweep "$W/sweep.jsonl" --vus 2 --walk-frames 6 --screenshot "$SHOT"
+  --sweep "$W/sweep.jsonl" --vus 2 --walk-frames 6 --volume-dims 27,22,19 \
+  --screenshot "$SHOT"

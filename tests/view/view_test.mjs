@@ -88,8 +88,9 @@ function sameImage(canvas, png, what) {
         ", " + diff + " pixels differ" + (first >= 0 ? " (first at " + first + ": " + canvas.data[first] + " vs " + png.data[first] + ")" : ""));
 }
 
+// WebGL for NiiVue without a GPU: ANGLE on SwiftShader.
 const browser = await chromium.launch({ executablePath: process.env.RBCVR_CHROMIUM || "/usr/bin/chromium",
-                                        args: ["--no-sandbox", "--allow-file-access-from-files"] });
+                                        args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"] });
 try {
   const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
   const errors = [];
@@ -173,6 +174,12 @@ try {
   const broken = (await page.evaluate(() => [...document.images].filter((i) => !i.closest("[hidden]") && i.getAttribute("src") && i.naturalWidth === 0)
     .map((i) => i.getAttribute("src"))));
   check(broken.length === 0 && loaded.length > 0, "every shown image loads from file:// (" + loaded.length + " images; broken: " + broken.join(" ") + ")");
+  if (args["volume-dims"]) {
+    const vol = await page.evaluate(() => ({ dims: window.rbcvrView.volume && window.rbcvrView.volume.dims, error: window.rbcvrView.volumeError }));
+    check(vol.dims && vol.dims.join(",") === args["volume-dims"],
+          "NiiVue shows the volume: dims " + (vol.dims ? vol.dims.join(",") : "none") + ", expected " + args["volume-dims"] +
+          (vol.error ? " (" + vol.error + ")" : ""));
+  }
   check(errors.length === 0, "no errors on the page" + (errors.length ? ": " + errors.join(" | ") : ""));
 
   await page.mouse.move(0, 0);
