@@ -122,7 +122,8 @@
     $("img-diff").parentElement.hidden = !r.diff;
     $("run-metrics").textContent = r.metrics
       ? "PSNR " + fmt(r.metrics.psnr, 2) + " dB, SSIM " + fmt(r.metrics.ssim, 4) +
-        " (golden against ref, the PNGs as written: " + r.metrics.width + "x" + r.metrics.height + ")"
+        " (golden against ref, the PNGs as written: " + r.metrics.width + "x" + r.metrics.height +
+        "; render --compare-ref prints them at frame resolution, before the magnification)"
       : r.ref ? "" : "no float reference beside this run (render --compare-ref)";
     const t = $("run-stats");
     t.textContent = "";
@@ -195,9 +196,12 @@
     if (!blendState) return;
     const s = blendSettings();
     const w = { opaque: parseFloat(s.weights[0]), acc: s.weights.slice(1).map(parseFloat) };
+    const t0 = performance.now();
     const img = upscale(blend(blendState.frames, w, parseFloat(s.percentile)), parseInt(s.upscale, 10));
     drawGrey($("blend-canvas"), img);
+    api.composeMs = performance.now() - t0;
     api.composed = img;
+    $("blend-time").textContent = "blended, magnified and drawn in " + api.composeMs.toFixed(1) + " ms";
     $("blend-command").textContent = "rbcvr compose " + blendState.run.frames_file + " --weights " + s.weights.join(",") +
       " --percentile " + s.percentile + " --upscale " + s.upscale + " -o " + blendState.run.name + ".blend.png";
   }
@@ -420,7 +424,7 @@
     show("walk", "walk-through");
     const img = $("walk-img"), pos = $("walk-pos"), label = $("walk-label");
     pos.max = W.length - 1;
-    const go = (k) => { pos.value = k; img.src = W[k]; label.textContent = "frame " + k + " of " + W.length; };
+    const go = (k) => { pos.value = k; img.src = W[k]; label.textContent = W[k].replace(/^.*\//, "") + " (" + (k + 1) + " of " + W.length + ")"; };
     let timer = null;
     $("walk-play").addEventListener("click", () => {
       if (timer) { clearInterval(timer); timer = null; $("walk-play").textContent = "play"; return; }
