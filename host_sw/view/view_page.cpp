@@ -201,10 +201,13 @@ std::string default_area_file() {
 
 std::string find_web_dir(const std::string& explicit_dir, const std::string& executable) {
   std::vector<std::string> tried;
+  const char* env = std::getenv("RBCVR_WEB_DIR");
+  // A directory asked for (--web, or $RBCVR_WEB_DIR) is the only one tried.
   if (!explicit_dir.empty()) {
     tried.push_back(explicit_dir);
+  } else if (env && *env) {
+    tried.push_back(env);
   } else {
-    if (const char* e = std::getenv("RBCVR_WEB_DIR"); e && *e) tried.push_back(e);
     std::error_code ec;
     fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (ec && !executable.empty()) exe = fs::absolute(executable, ec);

@@ -108,6 +108,22 @@ TEST(View, RunsAreFoundByName) {
   EXPECT_THROW(runs_in_dir(dir + "/empty"), Error);
 }
 
+// The page's sources: a directory without its libraries is refused with what to
+// run; one without index.html is not taken; the source tree's web/ is found.
+TEST(View, WebDirIsCheckedForItsLibraries) {
+  const std::string dir = temp_dir("view_web");
+  for (const char* f : {"index.html", "view.js", "view.css"}) write_text(dir + "/" + f, "x");
+  try {
+    find_web_dir(dir, "");
+    ADD_FAILURE() << "a web dir without node_modules accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("uplot"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scripts/setup.sh"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(find_web_dir(dir + "/nothing", ""), Error);
+  EXPECT_EQ(fs::weakly_canonical(find_web_dir("", "")), fs::weakly_canonical(std::string(RBCVR_SOURCE_DIR) + "/web"));
+}
+
 // render --orbit N: N frames; frame 0 is the plain render byte for byte, the
 // others differ from it, and frame k of N is frame 2k of 2N (the same eyes).
 TEST(View, OrbitFrames) {
