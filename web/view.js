@@ -152,7 +152,7 @@
     { id: "w1", label: "w1 (A1)", min: 0, max: 4, step: 0.05, value: "1" },
     { id: "w2", label: "w2 (A2)", min: 0, max: 4, step: 0.05, value: "1" },
     { id: "w3", label: "w3 (A3)", min: 0, max: 4, step: 0.05, value: "1" },
-    { id: "percentile", label: "percentile", min: 50, max: 100, step: 0.5, value: "99" },
+    { id: "percentile", label: "percentile", min: 0, max: 100, step: 0.5, value: "99" },
     { id: "upscale", label: "upscale", min: 1, max: 4, step: 1, value: "2" },
   ];
 
