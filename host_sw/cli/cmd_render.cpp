@@ -191,7 +191,8 @@ int run_render(const RenderArgs& a) {
   auto backend = scale::split_over_ranks(make_backend(a.backend.name, bo), req.rays.block);
   RenderOutput out;
   if (a.orbit > 0) {
-    make_dirs(a.out_png);
+    // Only rank 0 writes (under mpirun every rank runs the loop, each frame's blocks split).
+    if (scale::is_root()) make_dirs(a.out_png);
     for (int k = 0; k < a.orbit; ++k) {
       RenderRequest rk = req;
       rk.camera = orbit_camera(req.camera, k, a.orbit);
