@@ -83,6 +83,10 @@ target_link_libraries(rbcvr_render PUBLIC glm::glm)
 rbcvr_layer(ref        DIR host_sw/ref      DEPS render backend tables formats common)
 rbcvr_layer(perf       DIR host_sw/perf     DEPS render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
 rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+# host_sw/view: the web page of `rbcvr view` (docs/view.md); it finds the page's
+# sources (web/) in this source tree when nothing else is given.
+rbcvr_layer(view       DIR host_sw/view     DEPS study preprocess ref perf render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(rbcvr_view PRIVATE RBCVR_VIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # host_sw/scale: the MPI layer (docs/scale.md): the world of ranks,
 # the dynamic work queue, a frame's blocks over ranks. Optional: without MPI
 # it is a one-process stub of the same interface.
@@ -148,7 +152,7 @@ endif()
 # that registers itself, compiled straight into the executable.
 file(GLOB RBCVR_CLI_SOURCES CONFIGURE_DEPENDS host_sw/cli/*.cpp)
 add_executable(rbcvr ${RBCVR_CLI_SOURCES})
-target_link_libraries(rbcvr PRIVATE rbcvr_sim_hls rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale CLI11::CLI11
+target_link_libraries(rbcvr PRIVATE rbcvr_sim_hls rbcvr_preprocess rbcvr_ref rbcvr_perf rbcvr_study rbcvr_scale rbcvr_view CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET rbcvr_rtl)
   target_link_libraries(rbcvr PRIVATE rbcvr_rtl)
