@@ -273,7 +273,7 @@ for u in "${UNITS[@]}"; do
     ;;
   elem_arbiter)
     ASRC="$RTL/top/rbcvr_elem_arbiter.v $RTL/formal/rbcvr_elem_arbiter_props.v"
-    for g in "1:one grant, to a requester, with ready" "2:no starvation (<= 2 READY_GAP)"; do
+    for g in "1:one grant, to a requester, with ready" "2:no starvation (<= 2 ReadyGap)"; do
       id=${g%%:*}
       if build "arbiter_g$id" rbcvr_elem_arbiter_props "FORMAL_GROUP=$id" $ASRC; then
         run prove elem_arbiter "$id ${g#*:}" "arbiter_g$id" 60

@@ -17,7 +17,7 @@
 // gated by that driver's enable. Two enables on one trace in one clock is a
 // board fault, raised on dbg_bus_fault_o for the harness.
 //
-// VUS = 1 leaves VU 1's socket empty: its status reads idle with nothing
+// NumVus = 1 leaves VU 1's socket empty: its status reads idle with nothing
 // free and no result, and it never requests.
 //
 // Waiver: rtl/ holds more than one top on purpose: this board, the k+1
@@ -36,9 +36,9 @@
 `endif
 /* verilator lint_off MULTITOP */
 module rbcvr_board #(
-  parameter integer VUS = 2,
-  parameter integer CACHE_FILL_QUEUE = `RBCVR_CACHE_FILL_QUEUE,
-  parameter integer CACHE_SHORT_TAG  = `RBCVR_CACHE_SHORT_TAG
+  parameter integer NumVus = 2,
+  parameter integer CacheFillQueue = `RBCVR_CACHE_FILL_QUEUE,
+  parameter integer CacheShortTag  = `RBCVR_CACHE_SHORT_TAG
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -129,7 +129,7 @@ module rbcvr_board #(
 
   // ---- PCI device ----------------------------------------------------------------
   rbcvr_pci_device #(
-    .VUS(VUS)
+    .NumVus(NumVus)
   ) u_pci (
     .clk_i          (clk_i),
     .rst_ni         (rst_ni),
@@ -190,8 +190,8 @@ module rbcvr_board #(
 
   // ---- Cache device ------------------------------------------------------------
   rbcvr_cache_device #(
-    .ShortTag (CACHE_SHORT_TAG),
-    .FillQueue(CACHE_FILL_QUEUE)
+    .ShortTag (CacheShortTag),
+    .FillQueue(CacheFillQueue)
   ) u_cache (
     .clk_i         (clk_i),
     .rst_ni        (rst_ni),
@@ -238,7 +238,7 @@ module rbcvr_board #(
   genvar u;
   generate
     for (u = 0; u < Units; u = u + 1) begin : g_vu
-      if (u < VUS) begin : g_on
+      if (u < NumVus) begin : g_on
         rbcvr_vu_device u_vu (
           .clk_i        (clk_i),
           .rst_ni       (rst_ni),

@@ -1,5 +1,5 @@
 // The PCI device of the board (an XC3195A): rbcvr_pci_unit with the board's
-// input flip-flops (REG_INPUTS = 1) and its ports as the package pins that
+// input flip-flops (RegInputs = 1) and its ports as the package pins that
 // docs/board.md lists for it (175 of the part's 176 user I/O).
 //
 //   PCI (49)      the bus as rbcvr_pci_unit has it, CLK and RST#, INTA#
@@ -17,18 +17,18 @@
 //   cache_status  {parity error (sticky), fill error (sticky), valid sweep
 //                 running}: STATUS bits 25, 24 and 26 (the k+1 card's order)
 //
-// Every output is a register. VUS = 1: the board carries VU 0 only, and the
+// Every output is a register. NumVus = 1: the board carries VU 0 only, and the
 // unit sees slot 1 as never free, idle and without a result (as rbcvr_top).
-// STREAM_RESULTS = 1: a result read runs at one data phase a clock, res_sel_o
+// StreamResults = 1: a result read runs at one data phase a clock, res_sel_o
 // two words ahead of the word on AD (0: a wait state after each word, as
 // configuration and register reads keep; docs/rtl_pci.md).
 `include "rbcvr_card_defs.vh"
 
 module rbcvr_pci_device #(
-  parameter integer VUS       = 2,
-  parameter integer STREAM_RESULTS = 1,
-  parameter [15:0]  VENDOR_ID = `RBCVR_CARD_VENDOR_ID,
-  parameter [15:0]  DEVICE_ID = `RBCVR_CARD_DEVICE_ID
+  parameter integer NumVus       = 2,
+  parameter integer StreamResults = 1,
+  parameter [15:0]  VendorId = `RBCVR_CARD_VENDOR_ID,
+  parameter [15:0]  DeviceId = `RBCVR_CARD_DEVICE_ID
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -93,8 +93,8 @@ module rbcvr_pci_device #(
   localparam integer CsPerr  = 2;
   localparam integer CsFill  = 1;
   localparam integer CsSweep = 0;
-  localparam [1:0]   VuCount = VUS == 1 ? 2'd1 : 2'd2;
-  localparam [1:0]   VuOn    = VUS == 1 ? 2'b01 : 2'b11;
+  localparam [1:0]   VuCount = NumVus == 1 ? 2'd1 : 2'd2;
+  localparam [1:0]   VuOn    = NumVus == 1 ? 2'b01 : 2'b11;
 
   // STATUS[31:24]: 31:30 the number of VUs, 27 a VU's error, 26 the valid
   // sweep, 25 a fill parity error, 24 a failed fill (as rbcvr_top).
@@ -112,10 +112,10 @@ module rbcvr_pci_device #(
   /* verilator lint_on UNUSEDSIGNAL */
 
   rbcvr_pci_unit #(
-    .VENDOR_ID (VENDOR_ID),
-    .DEVICE_ID (DEVICE_ID),
-    .REG_INPUTS(1),
-    .STREAM_RESULTS(STREAM_RESULTS)
+    .VendorId (VendorId),
+    .DeviceId (DeviceId),
+    .RegInputs(1),
+    .StreamResults(StreamResults)
   ) u_unit (
     .clk_i             (clk_i),
     .rst_ni            (rst_ni),

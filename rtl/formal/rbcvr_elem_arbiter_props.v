@@ -3,10 +3,10 @@
 //
 // Assumed: a VU that raises req_valid keeps it, with the same request, until
 // the clock its req_ready is high (a valid/ready handshake), and the cache
-// controller is ready at least once in every READY_GAP clocks.  Asserted: one
+// controller is ready at least once in every ReadyGap clocks.  Asserted: one
 // grant at a time, a grant only to a requester and only with ready_i, a grant
 // whenever the controller is ready and someone asks, the multiplexed fields
-// are the granted unit's, and no unit waits longer than 2 * READY_GAP clocks.
+// are the granted unit's, and no unit waits longer than 2 * ReadyGap clocks.
 `default_nettype none
 // Lint: the ports and parameters are read only by the properties (under
 // FORMAL), and some outputs of the unit by none; the formal reset is a plain
@@ -16,7 +16,7 @@
 /* verilator lint_off SYNCASYNCNET */
 
 module rbcvr_elem_arbiter_props #(
-  parameter integer READY_GAP = 4
+  parameter integer ReadyGap = 4
 ) (
   input wire        clk,
   input wire [1:0]  req_valid_i,
@@ -28,8 +28,8 @@ module rbcvr_elem_arbiter_props #(
 );
 `ifdef FORMAL
   // The counters' width (8 bits), so that the compares are of equal widths.
-  localparam integer GapLastI = READY_GAP - 1;
-  localparam integer WaitMaxI = 2 * READY_GAP;
+  localparam integer GapLastI = ReadyGap - 1;
+  localparam integer WaitMaxI = 2 * ReadyGap;
   localparam [7:0] GapLast = GapLastI[7:0];
   localparam [7:0] WaitMax = WaitMaxI[7:0];
   reg rst_q = 1'b0;
@@ -74,12 +74,12 @@ module rbcvr_elem_arbiter_props #(
   end
 
 `ifdef FORMAL_GROUP
-  localparam integer GROUP = `FORMAL_GROUP;
+  localparam integer Group = `FORMAL_GROUP;
 `else
-  localparam integer GROUP = 0;
+  localparam integer Group = 0;
 `endif
-  wire g_safe = past_q && (GROUP == 0 || GROUP == 1);
-  wire g_live = past_q && (GROUP == 0 || GROUP == 2);
+  wire g_safe = past_q && (Group == 0 || Group == 1);
+  wire g_live = past_q && (Group == 0 || Group == 2);
 `ifndef FORMAL_COVER
   always @(*) begin
     if (g_safe) begin
@@ -92,7 +92,7 @@ module rbcvr_elem_arbiter_props #(
       if (req_ready_o[1]) assert(vu_o && addr_o == req_addr_i[63:32]);
     end
     if (g_live) begin
-      // Neither VU starves: a waiting request is taken within 2 * READY_GAP.
+      // Neither VU starves: a waiting request is taken within 2 * ReadyGap.
       assert(wait0 < WaitMax);
       assert(wait1 < WaitMax);
     end

@@ -37,7 +37,7 @@ module rbcvr_pci_config_props (
   wire [19:0] bar0_o;
   wire [7:0]  lat_timer_o;
   wire [3:0]  sticky_o;
-  rbcvr_pci_config #(.DEVSEL_TIMING(2'b10)) dut (
+  rbcvr_pci_config #(.DevselTiming(2'b10)) dut (
     .clk_i(clk), .rst_ni(rst_q),
     .wr_i(wr_i), .wr_sel_i(wr_sel_i), .wr_data_i(wr_data_i), .wr_be_i(wr_be_i),
     .rd_num_i(rd_num_i), .rd_data_o(rd),

@@ -1,5 +1,5 @@
 // Formal property wrapper for rbcvr_pci_master (the card's line-fill master),
-// set up as the board's PCI device has it (REG_INPUTS = 1, Memory Read Line).
+// set up as the board's PCI device has it (RegInputs = 1, Memory Read Line).
 //
 // The wrapper is the rest of the PCI system around the master: it resolves
 // FRAME#, IRDY# and AD from the master's drive and from one other bus master
@@ -12,10 +12,10 @@
 // Defines:
 //   FORMAL       always (read_verilog -formal sets it)
 //   MASTER_LIVE  the liveness environment: no other master, bus mastering
-//                enabled, GNT# within LIVE_GNT clocks of REQ#, a target that
-//                claims within 4 clocks, answers within LIVE_T1 / LIVE_T2
+//                enabled, GNT# within LiveGnt clocks of REQ#, a target that
+//                claims within 4 clocks, answers within LiveT1 / LiveT2
 //                clocks and never answers Retry (a disconnect after data is
-//                allowed); then every fill ends within LIVE_BOUND clocks.
+//                allowed); then every fill ends within LiveBound clocks.
 `default_nettype none
 // Lint: the ports and parameters are read only by the properties (under
 // FORMAL), and some outputs of the unit by none; the formal reset is a plain
@@ -25,10 +25,10 @@
 /* verilator lint_off SYNCASYNCNET */
 
 module rbcvr_pci_master_props #(
-  parameter integer LIVE_GNT   = 3,   // GNT# at the latest this many clocks after REQ#
-  parameter integer LIVE_T1    = 16,  // first TRDY#/STOP# at the latest A + LIVE_T1
-  parameter integer LIVE_T2    = 8,   // later ones within LIVE_T2 of the previous
-  parameter integer LIVE_BOUND = 89   // clocks from fill_req to fill_done/fill_err
+  parameter integer LiveGnt   = 3,   // GNT# at the latest this many clocks after REQ#
+  parameter integer LiveT1    = 16,  // first TRDY#/STOP# at the latest A + LiveT1
+  parameter integer LiveT2    = 8,   // later ones within LiveT2 of the previous
+  parameter integer LiveBound = 89   // clocks from fill_req to fill_done/fill_err
 ) (
   input wire        clk,
   input wire [31:0] ad_t,         // AD as a target or another master drives it
@@ -65,12 +65,12 @@ module rbcvr_pci_master_props #(
   // The other master (F_*), drawn as a small state machine: it starts only
   // from an idle bus when GNT# is not ours, keeps IRDY# asserted in its last
   // phase, drives IRDY# high for a clock after it and FRAME# high in it.
-  localparam [2:0] F_IDLE = 3'd0, F_ADDR = 3'd1, F_DATA = 3'd2, F_LAST = 3'd3, F_TA = 3'd4;
-  reg [2:0] f_st = F_IDLE;
-  wire f_frame_oe = f_st == F_ADDR || f_st == F_DATA || f_st == F_LAST;
-  wire f_irdy_oe = f_st != F_IDLE;
-  wire f_frame_n = f_st == F_LAST;
-  wire f_irdy_n_o = f_st == F_DATA ? f_irdy_n : f_st != F_LAST;
+  localparam [2:0] FIdle = 3'd0, FAddr = 3'd1, FData = 3'd2, FLast = 3'd3, FTa = 3'd4;
+  reg [2:0] f_st = FIdle;
+  wire f_frame_oe = f_st == FAddr || f_st == FData || f_st == FLast;
+  wire f_irdy_oe = f_st != FIdle;
+  wire f_frame_n = f_st == FLast;
+  wire f_irdy_n_o = f_st == FData ? f_irdy_n : f_st != FLast;
 
   // The resolved bus (pull-ups on FRAME# and IRDY#).
   wire frame_n_bus = frame_oe_o ? frame_n_o : (f_frame_oe ? f_frame_n : 1'b1);
@@ -78,11 +78,11 @@ module rbcvr_pci_master_props #(
   wire [31:0] ad_bus = ad_oe_o ? ad_o : ad_t;
   wire bus_idle = frame_n_bus && irdy_n_bus;
 
-  // The IOB input flip-flop of AD (rbcvr_pci_unit's ad_r_q with REG_INPUTS = 1).
+  // The IOB input flip-flop of AD (rbcvr_pci_unit's ad_r_q with RegInputs = 1).
   reg [31:0] ad_r_q = 32'd0;
   always @(posedge clk) ad_r_q <= ad_bus;
 
-  rbcvr_pci_master #(.REG_INPUTS(1)) dut (
+  rbcvr_pci_master #(.RegInputs(1)) dut (
     .clk_i(clk), .rst_ni(rst_ni),
     .ad_i(ad_bus), .ad_r_i(ad_r_q),
     .frame_n_i(frame_n_bus), .irdy_n_i(irdy_n_bus),
@@ -148,14 +148,14 @@ module rbcvr_pci_master_props #(
   // The other master's state machine.
   always @(posedge clk) begin
     case (f_st)
-      F_IDLE: if (f_go && bus_idle && !gnt && rst_q) f_st <= F_ADDR;
-      F_ADDR: f_st <= f_last ? F_LAST : F_DATA;
-      F_DATA: if (f_last) f_st <= F_LAST;
-      F_LAST: if (f_last) f_st <= F_TA;
-      default: f_st <= F_IDLE;
+      FIdle: if (f_go && bus_idle && !gnt && rst_q) f_st <= FAddr;
+      FAddr: f_st <= f_last ? FLast : FData;
+      FData: if (f_last) f_st <= FLast;
+      FLast: if (f_last) f_st <= FTa;
+      default: f_st <= FIdle;
     endcase
   end
-  wire f_busy = f_st == F_DATA || f_st == F_LAST;
+  wire f_busy = f_st == FData || f_st == FLast;
 
   // ---- The fill, as the cache controller sees it ------------------------------
   reg        p_req = 1'b0;        // fill_req_i last clock
@@ -218,37 +218,37 @@ module rbcvr_pci_master_props #(
 `ifdef MASTER_LIVE
   // The environment's numbers may be set from the command line.
 `ifdef MASTER_LIVE_GNT
-  localparam integer L_GNT = `MASTER_LIVE_GNT;
+  localparam integer LGnt = `MASTER_LIVE_GNT;
 `else
-  localparam integer L_GNT = LIVE_GNT;
+  localparam integer LGnt = LiveGnt;
 `endif
 `ifdef MASTER_LIVE_T1
-  localparam integer L_T1 = `MASTER_LIVE_T1;
+  localparam integer Lt1 = `MASTER_LIVE_T1;
 `else
-  localparam integer L_T1 = LIVE_T1;
+  localparam integer Lt1 = LiveT1;
 `endif
 `ifdef MASTER_LIVE_T2
-  localparam integer L_T2 = `MASTER_LIVE_T2;
+  localparam integer Lt2 = `MASTER_LIVE_T2;
 `else
-  localparam integer L_T2 = LIVE_T2;
+  localparam integer Lt2 = LiveT2;
 `endif
   always @(*) begin
     assume(!f_go);
     assume(bm_en_i);
-    if (r_wait >= L_GNT) assume(gnt);
+    if (r_wait >= LGnt) assume(gnt);
     if (tx_q) begin
-      if ((t_dseen || dev) && !t_anyc && t_cnt >= L_T1) assume(trdy || stop);
-      if (t_anyc && t_wait >= L_T2) assume(trdy || stop);
+      if ((t_dseen || dev) && !t_anyc && t_cnt >= Lt1) assume(trdy || stop);
+      if (t_anyc && t_wait >= Lt2) assume(trdy || stop);
       if (stop && dev) assume(trdy || t_anyx);      // no Retry
     end
   end
 `ifdef MASTER_LIVE_BOUND
-  localparam integer BOUND = `MASTER_LIVE_BOUND;
+  localparam integer Bound = `MASTER_LIVE_BOUND;
 `else
-  localparam integer BOUND = LIVE_BOUND;
+  localparam integer Bound = LiveBound;
 `endif
 `ifndef FORMAL_COVER
-  always @(*) if (past_q) assert(fw_q <= BOUND);
+  always @(*) if (past_q) assert(fw_q <= Bound);
 `endif
 `endif
 
@@ -256,16 +256,16 @@ module rbcvr_pci_master_props #(
   // FORMAL_GROUP selects one group (scripts/formal.sh proves them one by
   // one); without it every group is on.
 `ifdef FORMAL_GROUP
-  localparam integer GROUP = `FORMAL_GROUP;
+  localparam integer Group = `FORMAL_GROUP;
 `else
-  localparam integer GROUP = 0;
+  localparam integer Group = 0;
 `endif
-  wire g_own  = past_q && (GROUP == 0 || GROUP == 1);  // bus ownership
-  wire g_hs   = past_q && (GROUP == 0 || GROUP == 2);  // FRAME#/IRDY# handshake, turnaround
-  wire g_term = past_q && (GROUP == 0 || GROUP == 3);  // target terminations, resume
-  wire g_abt  = past_q && (GROUP == 0 || GROUP == 4);  // master and target abort
-  wire g_lat  = past_q && (GROUP == 0 || GROUP == 5);  // latency timer
-  wire g_fill = past_q && (GROUP == 0 || GROUP == 6);  // the fill interface
+  wire g_own  = past_q && (Group == 0 || Group == 1);  // bus ownership
+  wire g_hs   = past_q && (Group == 0 || Group == 2);  // FRAME#/IRDY# handshake, turnaround
+  wire g_term = past_q && (Group == 0 || Group == 3);  // target terminations, resume
+  wire g_abt  = past_q && (Group == 0 || Group == 4);  // master and target abort
+  wire g_lat  = past_q && (Group == 0 || Group == 5);  // latency timer
+  wire g_fill = past_q && (Group == 0 || Group == 6);  // the fill interface
 `ifndef FORMAL_COVER
   always @(*) begin
     // 1. Ownership.  AD only in the address phase or parked (never in the
@@ -277,8 +277,8 @@ module rbcvr_pci_master_props #(
       if (irdy_oe_o && !irdy_n_o) assert(tx_q);
       assert(!(frame_oe_o && f_frame_oe));
       assert(!(irdy_oe_o && f_irdy_oe));
-      assert(!(ad_oe_o && f_st != F_IDLE));
-      assert(!(cbe_oe_o && f_st != F_IDLE && f_st != F_TA));
+      assert(!(ad_oe_o && f_st != FIdle));
+      assert(!(cbe_oe_o && f_st != FIdle && f_st != FTa));
       if (!req_n_o) assert(fill_req_i);
     end
     // 2. Handshake: IRDY# asserted and C/BE# driven (all bytes) through every
@@ -310,7 +310,7 @@ module rbcvr_pci_master_props #(
     end
     // 6. The fill interface: four words, indices 0..3 in order, fill_done_o
     // with the fourth, fill_err_o alone, a word for each read data phase a
-    // clock later, the data (REG_INPUTS = 1) a clock after its fill_valid_o.
+    // clock later, the data (RegInputs = 1) a clock after its fill_valid_o.
     if (g_fill) begin
       if (fill_valid_o) assert(fill_req_i && v_cnt < 3'd4 && fill_idx_o == v_cnt[1:0]);
       if (fill_done_o) assert(fill_valid_o && fill_idx_o == 2'd3);
@@ -383,7 +383,7 @@ module rbcvr_pci_master_props #(
       `RBCVR_COVER(7, fill_done_o && c_split)             // a latency-timer end, resumed, done
       `RBCVR_COVER(8, ap && $past(req_n_o))               // a start while parked (no REQ#)
 `ifdef MASTER_LIVE
-      `RBCVR_COVER(9, fill_end && fw_q == BOUND)          // the liveness bound is reached (it is exact)
+      `RBCVR_COVER(9, fill_end && fw_q == Bound)          // the liveness bound is reached (it is exact)
 `endif
     end
   end

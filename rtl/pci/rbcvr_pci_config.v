@@ -20,13 +20,13 @@
 `include "rbcvr_card_defs.vh"
 
 module rbcvr_pci_config #(
-  parameter [15:0] VENDOR_ID    = `RBCVR_CARD_VENDOR_ID,   // placeholder, not an assigned ID
-  parameter [15:0] DEVICE_ID    = `RBCVR_CARD_DEVICE_ID,
-  parameter [7:0]  REVISION_ID  = `RBCVR_CARD_REVISION_ID,
-  parameter [23:0] CLASS_CODE   = `RBCVR_CARD_CLASS_CODE, // processor / co-processor
-  parameter [7:0]  MIN_GNT      = 8'h02,      // a fill holds the bus about 0.4 us (units of 0.25 us)
-  parameter [7:0]  MAX_LAT      = 8'h04,      // and wants it again within about 1 us
-  parameter [1:0]  DEVSEL_TIMING = 2'b01      // 01 medium, 10 slow (the board device)
+  parameter [15:0] VendorId    = `RBCVR_CARD_VENDOR_ID,   // placeholder, not an assigned ID
+  parameter [15:0] DeviceId    = `RBCVR_CARD_DEVICE_ID,
+  parameter [7:0]  RevisionId  = `RBCVR_CARD_REVISION_ID,
+  parameter [23:0] ClassCode   = `RBCVR_CARD_CLASS_CODE, // processor / co-processor
+  parameter [7:0]  MinGnt      = 8'h02,      // a fill holds the bus about 0.4 us (units of 0.25 us)
+  parameter [7:0]  MaxLat      = 8'h04,      // and wants it again within about 1 us
+  parameter [1:0]  DevselTiming = 2'b01      // 01 medium, 10 slow (the board device)
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -51,26 +51,26 @@ module rbcvr_pci_config #(
   output wire [7:0]  lat_timer_o,
   output wire [3:0]  sticky_o       // {detected perr, master data perr, master abort, target abort}
 );
-  localparam [5:0] REG_ID      = 6'd0;
-  localparam [5:0] REG_CMD     = 6'd1;
-  localparam [5:0] REG_CLASS   = 6'd2;
-  localparam [5:0] REG_MISC    = 6'd3;
-  localparam [5:0] REG_BAR0    = 6'd4;
-  localparam [5:0] REG_SUBSYS  = 6'd11;
-  localparam [5:0] REG_INT     = 6'd15;
-  localparam [7:0] HEADER_TYPE0  = 8'h00;
-  localparam [7:0] INT_PIN_INTA  = 8'h01;
+  localparam [5:0] RegId      = 6'd0;
+  localparam [5:0] RegCmd     = 6'd1;
+  localparam [5:0] RegClass   = 6'd2;
+  localparam [5:0] RegMisc    = 6'd3;
+  localparam [5:0] RegBar0    = 6'd4;
+  localparam [5:0] RegSubsys  = 6'd11;
+  localparam [5:0] RegInt     = 6'd15;
+  localparam [7:0] HeaderType0  = 8'h00;
+  localparam [7:0] IntPinInta  = 8'h01;
 
   reg        mem_en_q, bm_en_q, per_en_q, int_dis_q;
   reg        st_perr_q, st_mabort_q, st_tabort_q, st_mdperr_q;
   reg [7:0]  cls_q, lat_q, int_line_q;
   reg [19:0] bar0_q;
 
-  localparam integer SEL_CMD = 0, SEL_MISC = 1, SEL_BAR0 = 2, SEL_INT = 3;
-  wire wr_cmd  = wr_i && wr_sel_i[SEL_CMD];
-  wire wr_misc = wr_i && wr_sel_i[SEL_MISC];
-  wire wr_bar  = wr_i && wr_sel_i[SEL_BAR0];
-  wire wr_int  = wr_i && wr_sel_i[SEL_INT];
+  localparam integer SelCmd = 0, SelMisc = 1, SelBar0 = 2, SelInt = 3;
+  wire wr_cmd  = wr_i && wr_sel_i[SelCmd];
+  wire wr_misc = wr_i && wr_sel_i[SelMisc];
+  wire wr_bar  = wr_i && wr_sel_i[SelBar0];
+  wire wr_int  = wr_i && wr_sel_i[SelInt];
   // Status bits 8, 12, 13, 15 (dword bits 24..31, byte lane 3) are cleared by
   // writing 1 to them.
   wire clr_mdperr = clear_i | (wr_cmd & wr_be_i[3] & wr_data_i[16+8]);
@@ -118,19 +118,19 @@ module rbcvr_pci_config #(
   // 15 detected parity error, 14 signaled SERR# (none), 13 received master
   // abort, 12 received target abort, 11 signaled target abort (never),
   // 10:9 DEVSEL timing, 8 master data parity error, 3 interrupt status.
-  wire [15:0] status  = {st_perr_q, 1'b0, st_mabort_q, st_tabort_q, 1'b0, DEVSEL_TIMING,
+  wire [15:0] status  = {st_perr_q, 1'b0, st_mabort_q, st_tabort_q, 1'b0, DevselTiming,
                          st_mdperr_q, 4'h0, int_pending_i, 3'b000};
   wire [15:0] command = {5'h00, int_dis_q, 3'b000, per_en_q, 3'b000, bm_en_q, mem_en_q, 1'b0};
 
   always @* begin
     case (rd_num_i)
-      REG_ID:     rd_data_o = {DEVICE_ID, VENDOR_ID};
-      REG_CMD:    rd_data_o = {status, command};
-      REG_CLASS:  rd_data_o = {CLASS_CODE, REVISION_ID};
-      REG_MISC:   rd_data_o = {8'h00, HEADER_TYPE0, lat_q, cls_q};
-      REG_BAR0:   rd_data_o = {bar0_q, 12'h000};
-      REG_SUBSYS: rd_data_o = {DEVICE_ID, VENDOR_ID};
-      REG_INT:    rd_data_o = {MAX_LAT, MIN_GNT, INT_PIN_INTA, int_line_q};
+      RegId:     rd_data_o = {DeviceId, VendorId};
+      RegCmd:    rd_data_o = {status, command};
+      RegClass:  rd_data_o = {ClassCode, RevisionId};
+      RegMisc:   rd_data_o = {8'h00, HeaderType0, lat_q, cls_q};
+      RegBar0:   rd_data_o = {bar0_q, 12'h000};
+      RegSubsys: rd_data_o = {DeviceId, VendorId};
+      RegInt:    rd_data_o = {MaxLat, MinGnt, IntPinInta, int_line_q};
       default:    rd_data_o = 32'h0000_0000;
     endcase
   end

@@ -21,7 +21,7 @@
 // that TRDY#, STOP#, DEVSEL# and GNT# meet at most a few LUT levels before a
 // register (the XC3195A at 30 ns, docs/rtl_pci.md).
 //
-// REG_INPUTS = 1 (the board device): the word is taken from the AD input
+// RegInputs = 1 (the board device): the word is taken from the AD input
 // flip-flops (ad_r_i, last clock's AD) instead of the pins, so fill_data_o
 // follows fill_valid_o by a clock, as the board's CD bus wants it.
 // keep_hierarchy: the area flow maps this module as a netlist of its own, so
@@ -29,8 +29,8 @@
 // depth (three LUT levels) before its registers, however the rest of the device maps (docs/rtl_pci.md).
 (* keep_hierarchy *)
 module rbcvr_pci_master #(
-  parameter [3:0] FILL_CMD = 4'b1110,  // Memory Read Line
-  parameter integer REG_INPUTS = 0
+  parameter [3:0] FillCmd = 4'b1110,  // Memory Read Line
+  parameter integer RegInputs = 0
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -67,8 +67,8 @@ module rbcvr_pci_master #(
   output wire        ev_master_abort_o,
   output wire        ev_target_abort_o
 );
-  localparam [2:0] WORDS = 3'd4;
-  localparam [3:0] BYTES_ALL = 4'b0000;
+  localparam [2:0] Words = 3'd4;
+  localparam [3:0] BytesAll = 4'b0000;
 
   // One-hot state: idle, waiting for the bus, address phase, data phases,
   // the clock after the final data phase.
@@ -119,7 +119,7 @@ module rbcvr_pci_master #(
   // The final data phase has completed (or a master abort ends): IRDY# is
   // driven high for a clock, FRAME# and C/BE# released.
   wire end_txn = s_data_q && (mab_q || (!frame_q && (trdy || stop || (ma_arm && !dev))));
-  wire all_words = rcv_q == WORDS;
+  wire all_words = rcv_q == Words;
 
   // FRAME# is deasserted exactly at the start of the last phase needed: in the
   // address phase when one word is missing or the latency timer (loaded here)
@@ -183,7 +183,7 @@ module rbcvr_pci_master #(
       ad_oe_q <= (s_idle_q || s_req_q) && gnt_idle;
       if (s_idle_q) ad_q <= fill_new ? {fill_addr_i[31:4], 4'h0} : 32'd0;
       else if (s_req_q) ad_q <= {blk_q, rcv_q[1:0], 2'b00};
-      cbe_q <= start ? FILL_CMD : BYTES_ALL;
+      cbe_q <= start ? FillCmd : BytesAll;
       cbe_oe_q <= ((s_idle_q || s_req_q) && gnt_idle) || s_addr_q || (s_data_q && !end_txn);
       req_q <= req_d;
       // The latency timer starts at the address phase: loaded there, so that
@@ -203,7 +203,7 @@ module rbcvr_pci_master #(
       if (xfer) idx_q <= rcv_q[1:0];
       done_q <= xfer && rcv3;
       err_q <= m_abort || t_abort;
-      if (REG_INPUTS == 0) begin
+      if (RegInputs == 0) begin
         if (xfer) data_q <= ad_i;
       end else if (valid_q) begin
         data_q <= ad_r_i;

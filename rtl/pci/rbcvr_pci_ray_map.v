@@ -28,13 +28,13 @@ module rbcvr_pci_ray_map (
   output wire       valid_o     // the offset lies inside the window
 );
   `include "rbcvr_card_pkg.vh"
-  localparam integer FIELDS     = VuIncFields;  // words an SRAM entry takes in the window
-  localparam integer ENTRIES    = 64;            // offsets the table covers (six bits)
-  localparam integer OFF_ENTRY0 = 7 * FIELDS;    // first word of SRAM entry 0 (entries 7..1 before it)
-  localparam integer OFF_ID     = OFF_ENTRY0 + FIELDS - 1;  // entry 0 has no m word: the tail writes it
-  localparam integer OFF_LAST   = CardRayWords - 1;
-  localparam integer ID_MINUS_OFF = OFF_ID - VuAddrId;
-  localparam integer INC_STRIDE = 8;             // VU registers an SRAM entry spans
+  localparam integer Fields     = VuIncFields;  // words an SRAM entry takes in the window
+  localparam integer Entries    = 64;            // offsets the table covers (six bits)
+  localparam integer OffEntry0 = 7 * Fields;    // first word of SRAM entry 0 (entries 7..1 before it)
+  localparam integer OffId     = OffEntry0 + Fields - 1;  // entry 0 has no m word: the tail writes it
+  localparam integer OffLast   = CardRayWords - 1;
+  localparam integer IdMinusOff = OffId - VuAddrId;
+  localparam integer IncStride = 8;             // VU registers an SRAM entry spans
 
   // The VU register address of offset `off`.
   /* verilator lint_off UNUSEDSIGNAL */
@@ -42,14 +42,14 @@ module rbcvr_pci_ray_map (
   function automatic [6:0] map_one(input integer off);
     integer entry, field, addr;
     begin
-      if (off < OFF_ENTRY0) begin
-        entry = 7 - off / FIELDS;
-        field = off % FIELDS;
-        addr = VuAddrIncBase + entry * INC_STRIDE + field;
-      end else if (off < OFF_ID) begin
-        addr = VuAddrIncBase + (off - OFF_ENTRY0);
-      end else if (off < OFF_LAST) begin
-        addr = off - ID_MINUS_OFF;
+      if (off < OffEntry0) begin
+        entry = 7 - off / Fields;
+        field = off % Fields;
+        addr = VuAddrIncBase + entry * IncStride + field;
+      end else if (off < OffId) begin
+        addr = VuAddrIncBase + (off - OffEntry0);
+      end else if (off < OffLast) begin
+        addr = off - IdMinusOff;
       end else begin
         addr = VuAddrF0;  // the last word (and, unused, the offsets beyond it)
       end
@@ -58,17 +58,17 @@ module rbcvr_pci_ray_map (
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
 
-  function automatic [7*ENTRIES-1:0] map_table(input integer unused);
+  function automatic [7*Entries-1:0] map_table(input integer unused);
     integer k;
     begin
-      map_table = {7*ENTRIES{1'b0}};
-      for (k = 0; k < ENTRIES; k = k + 1) map_table[7*k +: 7] = map_one(k + unused);
+      map_table = {7*Entries{1'b0}};
+      for (k = 0; k < Entries; k = k + 1) map_table[7*k +: 7] = map_one(k + unused);
     end
   endfunction
 
-  localparam [7*ENTRIES-1:0] MAP = map_table(0);
+  localparam [7*Entries-1:0] Map = map_table(0);
 
-  assign vu_addr_o = MAP[7*off_i +: 7];
-  assign tail_o  = off_i == OFF_LAST[5:0];
-  assign valid_o = off_i <= OFF_LAST[5:0];
+  assign vu_addr_o = Map[7*off_i +: 7];
+  assign tail_o  = off_i == OffLast[5:0];
+  assign valid_o = off_i <= OffLast[5:0];
 endmodule

@@ -33,15 +33,15 @@
 // either. The result words are not read here (rbcvr_pci_target asks for
 // them with res_rd and the select).
 //
-// REG_INPUTS = 1 (the board device): the status inputs pass an input
+// RegInputs = 1 (the board device): the status inputs pass an input
 // flip-flop first, and the writes reach this module a clock after their data
 // phase, so the guards after a START or a pop are a clock longer and a write
 // waits for the ray tail one clock earlier.
 `include "rbcvr_card_defs.vh"
 
 module rbcvr_pci_regs #(
-  parameter [31:0] ID_WORD = `RBCVR_CARD_ID_WORD,  // "RBC", interface version 1
-  parameter integer REG_INPUTS = 0
+  parameter [31:0] IdWord = `RBCVR_CARD_ID_WORD,  // "RBC", interface version 1
+  parameter integer RegInputs = 0
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -52,7 +52,7 @@ module rbcvr_pci_regs #(
   output wire        last_o,
   output wire        last_next_o,   // the word after ptr_i ends its window
   // Retry and window end for the first data phase at chk_addr_i (the target
-  // asks at ptr_i, or with REG_INPUTS a clock earlier at the claimed address).
+  // asks at ptr_i, or with RegInputs a clock earlier at the claimed address).
   input  wire [9:0]  chk_addr_i,
   input  wire        chk_write_i,
   output wire        retry_o,
@@ -63,7 +63,7 @@ module rbcvr_pci_regs #(
   // Completed data phases.
   input  wire        wr_i,
   input  wire [9:0]  wr_addr_i,
-  input  wire [9:0]  wr_pre_addr_i, // REG_INPUTS: the address a clock before it reaches wr_addr_i
+  input  wire [9:0]  wr_pre_addr_i, // RegInputs: the address a clock before it reaches wr_addr_i
   input  wire [31:0] wr_data_i,
   input  wire [3:0]  wr_be_i,
   input  wire [6:0]  ray_addr_i,    // rbcvr_pci_ray_map of wr_addr_i
@@ -93,7 +93,7 @@ module rbcvr_pci_regs #(
   output wire        cache_invalidate_o
 );
   `include "rbcvr_card_pkg.vh"
-  localparam [1:0] TAIL_COUNT = 2'd3, TAIL_M0 = 2'd2, TAIL_START = 2'd1;
+  localparam [1:0] TailCount = 2'd3, TailM0 = 2'd2, TailStart = 2'd1;
 
   // ---- Port state ----------------------------------------------------------
   reg  [1:0]  wv_q, wv_d;
@@ -109,13 +109,13 @@ module rbcvr_pci_regs #(
   reg  [1:0]  free_r_q, idle_r_q, valid_r_q;
   reg  [7:0]  top_status_r_q;
   reg         top_error_r_q;
-  wire [1:0]  free_in   = REG_INPUTS != 0 ? free_r_q : vu_shadow_free_i;
-  wire [1:0]  idle_in   = REG_INPUTS != 0 ? idle_r_q : vu_idle_i;
-  wire [1:0]  valid_in  = REG_INPUTS != 0 ? valid_r_q : vu_res_valid_i;
-  wire [7:0]  top_status_in = REG_INPUTS != 0 ? top_status_r_q : top_status_i;
-  wire        top_error_in  = REG_INPUTS != 0 ? top_error_r_q : top_error_i;
-  wire [1:0]  start_g3 = REG_INPUTS != 0 ? start_g3_q : 2'b00;
-  wire [1:0]  pop_g3 = REG_INPUTS != 0 ? pop_g3_q : 2'b00;
+  wire [1:0]  free_in   = RegInputs != 0 ? free_r_q : vu_shadow_free_i;
+  wire [1:0]  idle_in   = RegInputs != 0 ? idle_r_q : vu_idle_i;
+  wire [1:0]  valid_in  = RegInputs != 0 ? valid_r_q : vu_res_valid_i;
+  wire [7:0]  top_status_in = RegInputs != 0 ? top_status_r_q : top_status_i;
+  wire        top_error_in  = RegInputs != 0 ? top_error_r_q : top_error_i;
+  wire [1:0]  start_g3 = RegInputs != 0 ? start_g3_q : 2'b00;
+  wire [1:0]  pop_g3 = RegInputs != 0 ? pop_g3_q : 2'b00;
   reg  [20:0] mdrp_q, mdrp_d;
   reg         inval_q, inval_d, clear_q, clear_d, overrun_q, overrun_d;
   reg  [IntMaskW-1:0] intmask_q, intmask_d;
@@ -128,12 +128,12 @@ module rbcvr_pci_regs #(
   wire [1:0] tail_for = {2{tail_q != 2'd0}} & {tail_vu_q, ~tail_vu_q};
   wire [1:0] busy_now = ~free_in | tail_for | start_g1 | start_g2_q | start_g3;
   wire [1:0] res_ok_now = valid_in & ~pop_q & ~pop_g2_q & ~pop_g3;
-  // With REG_INPUTS both are registered once more (a clock late): a START or
+  // With RegInputs both are registered once more (a clock late): a START or
   // a pop ends a transaction at least three clocks before the next claim
   // asks, so the clock they miss is never asked about.
   reg  [1:0] busy_r_q, res_ok_r_q;
-  wire [1:0] busy = REG_INPUTS != 0 ? busy_r_q : busy_now;
-  wire [1:0] res_ok = REG_INPUTS != 0 ? res_ok_r_q : res_ok_now;
+  wire [1:0] busy = RegInputs != 0 ? busy_r_q : busy_now;
+  wire [1:0] res_ok = RegInputs != 0 ? res_ok_r_q : res_ok_now;
 
   // Whether the word `delta` after `addr` ends its window.
   function automatic win_last(input [9:0] addr, input [6:0] delta);
@@ -171,10 +171,10 @@ module rbcvr_pci_regs #(
       ((crg == RegionResult0 && coff <= ResultLast && !res_ok[0]) ||
        (crg == RegionResult1 && coff <= ResultLast && !res_ok[1]));
   // A write accepted now reaches the port in the next clock at the earliest
-  // (in the one after with REG_INPUTS); the tail is in the way only if it
+  // (in the one after with RegInputs); the tail is in the way only if it
   // still has a write for that clock.
-  localparam [1:0] TAIL_WAIT = REG_INPUTS != 0 ? 2'd2 : 2'd1;
-  assign wait_o = write_i && tail_q > TAIL_WAIT;
+  localparam [1:0] TailWait = RegInputs != 0 ? 2'd2 : 2'd1;
+  assign wait_o = write_i && tail_q > TailWait;
   assign res_o = is_res;
   assign ld_busy_o = tail_q > 2'd1;
 
@@ -184,7 +184,7 @@ module rbcvr_pci_regs #(
     rd_data_o = 32'h0000_0000;
     case (rg)
       RegionControl: begin
-        if (off == WordId) rd_data_o = ID_WORD;
+        if (off == WordId) rd_data_o = IdWord;
         if (off == WordStatus) rd_data_o = status;
         if (off == WordMdrp) rd_data_o = {11'h000, mdrp_q};
         if (off == WordIntMask) rd_data_o = {{(32 - IntMaskW){1'b0}}, intmask_q};
@@ -196,9 +196,9 @@ module rbcvr_pci_regs #(
   // ---- Completed writes -> the register port --------------------------------
   // What a write at an address does, as flags: {ray VU[1:0] (offsets below
   // 64 of a ray window), raw VU[1:0], INTMASK, MDRP, CONTROL}. With
-  // REG_INPUTS they are decoded from wr_pre_addr_i a clock ahead.
+  // RegInputs they are decoded from wr_pre_addr_i a clock ahead.
   localparam integer KW = 7;
-  localparam integer K_CONTROL = 0, K_MDRP = 1, K_INTMASK = 2, K_RAW = 3, K_RAY = 5;
+  localparam integer KControl = 0, KMdrp = 1, KIntmask = 2, KRaw = 3, KRay = 5;
   function automatic [KW-1:0] wr_kind(input [9:0] a);
     reg [2:0] g;
     reg [6:0] o;
@@ -212,9 +212,9 @@ module rbcvr_pci_regs #(
     end
   endfunction
   reg  [KW-1:0] kind_r_q;
-  wire [KW-1:0] kind = REG_INPUTS != 0 ? kind_r_q : wr_kind(wr_addr_i);
-  wire [1:0] k_raw = kind[K_RAW +: 2];
-  wire [1:0] k_ray = kind[K_RAY +: 2] & {2{ray_valid_i}};
+  wire [KW-1:0] kind = RegInputs != 0 ? kind_r_q : wr_kind(wr_addr_i);
+  wire [1:0] k_raw = kind[KRaw +: 2];
+  wire [1:0] k_ray = kind[KRay +: 2] & {2{ray_valid_i}};
   wire [6:0] woff = wr_addr_i[6:0];
   wire [6:0] ray_addr = ray_addr_i;
   wire       ray_tail = ray_tail_i;
@@ -238,26 +238,26 @@ module rbcvr_pci_regs #(
       wv_d = tail_vu_q ? 2'b10 : 2'b01;
       tail_d = tail_q - 2'd1;
       case (tail_q)
-        TAIL_COUNT: begin wa_d = VuRegCount; wd_d = {17'h00000, tail_cnt_word_q}; end
-        TAIL_M0:    begin wa_d = VuRegInc0M; wd_d = 32'd1; end
-        TAIL_START: begin wa_d = VuRegStart; wd_d = 32'd1; end
+        TailCount: begin wa_d = VuRegCount; wd_d = {17'h00000, tail_cnt_word_q}; end
+        TailM0:    begin wa_d = VuRegInc0M; wd_d = 32'd1; end
+        TailStart: begin wa_d = VuRegStart; wd_d = 32'd1; end
         default:    begin wa_d = wa_q;      wd_d = wd_q; end
       endcase
       // The target waits while a tail runs, so a write here would be a bug.
       if (wr_any) overrun_d = 1'b1;
     end else if (wr_any) begin
       // The result windows are read-only.
-      if (kind[K_CONTROL]) begin
+      if (kind[KControl]) begin
         inval_d = wr_data_i[0];
         clear_d = wr_data_i[1];
       end
-      if (kind[K_MDRP]) mdrp_d = wr_data_i[20:0];
-      if (kind[K_CONTROL] || kind[K_MDRP]) begin
+      if (kind[KMdrp]) mdrp_d = wr_data_i[20:0];
+      if (kind[KControl] || kind[KMdrp]) begin
         cwr_d = 1'b1;
         wa_d = woff;
         wd_d = wr_data_i;
       end
-      if (kind[K_INTMASK]) intmask_d = wr_data_i[IntMaskW-1:0];
+      if (kind[KIntmask]) intmask_d = wr_data_i[IntMaskW-1:0];
       if (k_raw != 2'b00) begin
         wv_d = k_raw;
         wa_d = woff;
@@ -268,7 +268,7 @@ module rbcvr_pci_regs #(
         wa_d = ray_addr;
         wd_d = ray_tail ? {16'h0000, wr_data_i[15:0]} : wr_data_i;
         if (ray_tail) begin
-          tail_d = TAIL_COUNT;
+          tail_d = TailCount;
           tail_vu_d = k_ray[1];
           tail_cnt_word_d = {wr_data_i[30:28], wr_data_i[27:16]};
         end

@@ -4,7 +4,7 @@
 // Retry, disconnect with data at window ends, and reads without wait states
 // (the data of the next phase is fetched one clock ahead at ptr_o).
 //
-// REG_INPUTS = 1 (the board's XC3195A, docs/rtl_pci.md "The PCI device"):
+// RegInputs = 1 (the board's XC3195A, docs/rtl_pci.md "The PCI device"):
 // the address decode (dec_*_i) comes from the input flip-flops, a clock
 // after the address phase, so DEVSEL# comes a clock later (slow, A+3); the
 // first phase's Retry and window end are asked in the claim clock and kept;
@@ -13,7 +13,7 @@
 // come (rdv_q), which costs a wait state after each read phase that completes
 // without one. Result words come from a VU over LD, asked for with res_rd_o.
 //
-// STREAM_RESULTS = 1 (with REG_INPUTS = 1): a result read streams at one data
+// StreamResults = 1 (with RegInputs = 1): a result read streams at one data
 // phase a clock. The select sel_o runs ahead of ptr_o by rdv_q (sel_o = ptr_o
 // + 1 while the word on LD is the one at ptr_o), so the word after the one
 // presented is on LD when its phase comes: two words ahead of the one on AD.
@@ -36,8 +36,8 @@
 // before its registers, however the rest of the device maps (docs/rtl_pci.md).
 (* keep_hierarchy *)
 module rbcvr_pci_target #(
-  parameter integer REG_INPUTS = 0,
-  parameter integer STREAM_RESULTS = 0
+  parameter integer RegInputs = 0,
+  parameter integer StreamResults = 0
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -70,11 +70,11 @@ module rbcvr_pci_target #(
   input  wire        last_i,        // the word at ptr_o ends its window
   input  wire        last_next_i,   // ... the word after it does
   input  wire        chk_last_i,    // ... the word at dec_ad_i does
-  input  wire        retry_i,       // the first phase is retried (REG_INPUTS: asked at the claim)
+  input  wire        retry_i,       // the first phase is retried (RegInputs: asked at the claim)
   input  wire        wait_i,
   input  wire        res_i,         // ptr_o is in a result window
   output wire [1:0]  res_rd_o,      // VU u drives the result word at sel_o in the next clock
-  output wire [2:0]  sel_o,         // the result word asked for: ptr_o[2:0], or (STREAM_RESULTS) ahead
+  output wire [2:0]  sel_o,         // the result word asked for: ptr_o[2:0], or (StreamResults) ahead
   // Completed data phases (combinational: the edge ending this clock takes them).
   output wire        wr_o,
   output wire [9:0]  wr_addr_o,
@@ -95,31 +95,31 @@ module rbcvr_pci_target #(
   reg [31:0] ad_q;
   reg [1:0]  res_rd_q;
   reg        rdv_q;                      // rd_data_i is the data at ptr_o
-  reg        retry_q, last_q;            // REG_INPUTS: retry_i at the claim, last_i kept
-  // STREAM_RESULTS: the result word asked for (ptr_q + rdv_q in a result
+  reg        retry_q, last_q;            // RegInputs: retry_i at the claim, last_i kept
+  // StreamResults: the result word asked for (ptr_q + rdv_q in a result
   // read), and whether this transaction is a result read.
   reg  [2:0] sel_q;
   reg        strm_q;
 
-  localparam [1:0] RES_REGIONS = 2'b11;  // word address bits 9:8: regions 6, 7 (results)
-  localparam integer Stream = (STREAM_RESULTS != 0 && REG_INPUTS != 0) ? 1 : 0;
+  localparam [1:0] ResRegions = 2'b11;  // word address bits 9:8: regions 6, 7 (results)
+  localparam integer Stream = (StreamResults != 0 && RegInputs != 0) ? 1 : 0;
 
   wire hit_mem = mem_en_i && dec_mem_i && !master_own_i;
   wire claim = s_idle_q && dec_addr_phase_i && (dec_cfg_i || hit_mem);
   // A result read: the VU drives its word on LD a clock after res_rd, so
   // res_rd waits while the register port would still drive LD then.
-  wire ld_ok = REG_INPUTS == 0 || !ld_busy_i;
+  wire ld_ok = RegInputs == 0 || !ld_busy_i;
   wire [1:0] res_claim = {dec_ad_i[9], !dec_ad_i[9]} &
-                         {2{hit_mem && !dec_write_i && dec_ad_i[11:10] == RES_REGIONS}};
+                         {2{hit_mem && !dec_write_i && dec_ad_i[11:10] == ResRegions}};
   wire [1:0] res_cont = {addr_q[7], !addr_q[7]} &
-                        {2{!cfg_q && !write_q && addr_q[9:8] == RES_REGIONS}};
+                        {2{!cfg_q && !write_q && addr_q[9:8] == ResRegions}};
   wire [1:0] res_rd_d = ((claim ? res_claim : 2'b00) | ((s_dec_q || s_data_q) ? res_cont : 2'b00)) &
                         {2{ld_ok}};
-  // Data for the next phase: with REG_INPUTS = 0 it is always there.
-  wire rd_valid = REG_INPUTS == 0 || rdv_q;
+  // Data for the next phase: with RegInputs = 0 it is always there.
+  wire rd_valid = RegInputs == 0 || rdv_q;
   wire can_present = write_q ? !wait_i : rd_valid;
-  wire retry = REG_INPUTS != 0 ? retry_q : retry_i;
-  wire last = REG_INPUTS != 0 ? last_q : last_i;
+  wire retry = RegInputs != 0 ? retry_q : retry_i;
+  wire last = RegInputs != 0 ? last_q : last_i;
 
   wire irdy = !irdy_n_i;
   wire xfer = s_data_q && irdy && trdy_q;
@@ -255,7 +255,7 @@ module rbcvr_pci_target #(
       first_q <= !can_present && (pres_first || next_phase);
       // Held through the final phase; the VU may drive LD in the turnaround.
       res_rd_q <= res_rd_d;
-      if (s_idle_q) strm_q <= !dec_cfg_i && !dec_write_i && dec_ad_i[11:10] == RES_REGIONS;
+      if (s_idle_q) strm_q <= !dec_cfg_i && !dec_write_i && dec_ad_i[11:10] == ResRegions;
       sel_q <= sel_d;
       rdv_q <= rdv_d;  // ptr_mv ? rdv_mv : rdv_st
       retry_q <= retry_i;

@@ -1,4 +1,4 @@
-// The result select's last stage (rbcvr_pci_target, STREAM_RESULTS = 1):
+// The result select's last stage (rbcvr_pci_target, StreamResults = 1):
 // sel_q's next value is one of two terms of registers, chosen by the
 // pointer enable ptr_mv from rbcvr_pci_target_late. The enable sees IRDY#
 // and FRAME# through one LUT, so the select must take it through one more

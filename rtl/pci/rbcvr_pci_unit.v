@@ -14,7 +14,7 @@
 // rbcvr_pci_ray_map (compact ray window), rbcvr_pci_master (line fills),
 // rbcvr_pci_parity (PAR, PERR#).
 //
-// REG_INPUTS selects the timing:
+// RegInputs selects the timing:
 //   0  the k+1 card (rbcvr_top): the target decodes the address from the
 //      pins (medium DEVSEL#), a completed write reaches the registers in the
 //      same clock, and res_word_i is the word at vu_res_sel_o in the same
@@ -25,7 +25,7 @@
 //      DEVSEL#); res_word_i is the local data bus LD, on which the VU drives
 //      the word a clock after vu_res_rd_o / vu_res_sel_o (wait states, never
 //      a wrong word); fill_data_o comes a clock after fill_valid_o.
-// STREAM_RESULTS = 1 (with REG_INPUTS = 1 only): a result read streams at one
+// StreamResults = 1 (with RegInputs = 1 only): a result read streams at one
 // word a clock, vu_res_sel_o running ahead of the data phase
 // (rbcvr_pci_target); configuration and register reads keep their wait
 // states.
@@ -34,10 +34,10 @@
 `include "rbcvr_card_defs.vh"
 
 module rbcvr_pci_unit #(
-  parameter [15:0] VENDOR_ID = `RBCVR_CARD_VENDOR_ID,
-  parameter [15:0] DEVICE_ID = `RBCVR_CARD_DEVICE_ID,
-  parameter integer REG_INPUTS = 0,
-  parameter integer STREAM_RESULTS = 0
+  parameter [15:0] VendorId = `RBCVR_CARD_VENDOR_ID,
+  parameter [15:0] DeviceId = `RBCVR_CARD_DEVICE_ID,
+  parameter integer RegInputs = 0,
+  parameter integer StreamResults = 0
 ) (
   input  wire        clk_i,               // PCI CLK
   input  wire        rst_ni,              // RST#
@@ -92,7 +92,7 @@ module rbcvr_pci_unit #(
   input  wire [1:0]  vu_res_valid_i,
   output wire [1:0]  vu_res_rd_o,         // VU u's word at vu_res_sel_o is wanted on res_word_i
   output wire [2:0]  vu_res_sel_o,        // word index 0..7 (a register)
-  input  wire [31:0] res_word_i,          // the same clock (REG_INPUTS 0) or the next (1)
+  input  wire [31:0] res_word_i,          // the same clock (RegInputs 0) or the next (1)
   output wire [1:0]  vu_res_pop_o,        // pulse: the host has read the result
   // Cache controller control and status.
   output wire [20:0] mdrp_o,              // {Mz[6:0], My[6:0], Mx[6:0]}
@@ -112,7 +112,7 @@ module rbcvr_pci_unit #(
   wire        int_pending, int_disable;
   wire        ev_master_abort, ev_target_abort, perr_det, perr_master;
 
-  // ---- Input flip-flops (REG_INPUTS = 1: the XC3195A's IOB registers) ------
+  // ---- Input flip-flops (RegInputs = 1: the XC3195A's IOB registers) ------
   reg  [31:0] ad_r_q;
   reg  [3:0]  cbe_r_q;
   reg         frame_r_q, irdy_r_q;
@@ -129,31 +129,31 @@ module rbcvr_pci_unit #(
       irdy_r_q  <= irdy_n_i;
     end
   end
-  localparam integer RegIn = REG_INPUTS != 0 ? 1 : 0;
+  localparam integer RegIn = RegInputs != 0 ? 1 : 0;
 
   // ---- The target's address decode --------------------------------------------
-  // From the pins; with REG_INPUTS registered at once (each term within two
+  // From the pins; with RegInputs registered at once (each term within two
   // LUT levels of its pins), so the target claims a clock later.
-  localparam [3:0] CMD_MEM_READ      = 4'b0110;
-  localparam [3:0] CMD_MEM_WRITE     = 4'b0111;
-  localparam [3:0] CMD_CFG_READ      = 4'b1010;
-  localparam [3:0] CMD_CFG_WRITE     = 4'b1011;
-  localparam [3:0] CMD_MEM_READ_MULT = 4'b1100;
-  localparam [3:0] CMD_MEM_READ_LINE = 4'b1110;
-  localparam [3:0] CMD_MEM_WRITE_INV = 4'b1111;
+  localparam [3:0] CmdMemRead      = 4'b0110;
+  localparam [3:0] CmdMemWrite     = 4'b0111;
+  localparam [3:0] CmdCfgRead      = 4'b1010;
+  localparam [3:0] CmdCfgWrite     = 4'b1011;
+  localparam [3:0] CmdMemReadMult = 4'b1100;
+  localparam [3:0] CmdMemReadLine = 4'b1110;
+  localparam [3:0] CmdMemWriteInv = 4'b1111;
   wire [19:0] bar0;
   // An address phase: FRAME# asserted after a clock with the bus idle.
   wire ap_pin = !frame_n_i && frame_r_q && irdy_r_q;
   // Type 0 (AD[1:0] = 00), function 0 (AD[10:8]); the card has one function.
-  wire cfg_pin = idsel_i && (cbe_i == CMD_CFG_READ || cbe_i == CMD_CFG_WRITE) &&
+  wire cfg_pin = idsel_i && (cbe_i == CmdCfgRead || cbe_i == CmdCfgWrite) &&
                  ad_i[1:0] == 2'b00 && ad_i[10:8] == 3'b000;
-  wire memcmd_pin = cbe_i == CMD_MEM_READ || cbe_i == CMD_MEM_WRITE || cbe_i == CMD_MEM_READ_MULT ||
-                    cbe_i == CMD_MEM_READ_LINE || cbe_i == CMD_MEM_WRITE_INV;
+  wire memcmd_pin = cbe_i == CmdMemRead || cbe_i == CmdMemWrite || cbe_i == CmdMemReadMult ||
+                    cbe_i == CmdMemReadLine || cbe_i == CmdMemWriteInv;
   wire memhit_pin = memcmd_pin && ad_i[31:12] == bar0;
   // Registered in two halves of the BAR compare (two LUT levels each).
   wire [1:0] bar_pin = {memcmd_pin && ad_i[31:22] == bar0[19:10], ad_i[21:12] == bar0[9:0]};
   wire m_addr_phase;   // the unit's own master drives this address phase
-  // Registered (REG_INPUTS): the address phase unless it is the unit's own
+  // Registered (RegInputs): the address phase unless it is the unit's own
   // fill, a configuration cycle for it, a memory command at BAR0.
   reg         ap_r_q, cfg_r_q;
   reg  [1:0]  bar_r_q;
@@ -186,7 +186,7 @@ module rbcvr_pci_unit #(
   wire [31:0] regs_rd_data;
   wire        regs_last, regs_last_next, regs_chk_last, regs_retry, regs_wait, regs_res, regs_ld_busy;
   wire        m_own;
-  // REG_INPUTS: the read data of last clock's ptr, from the configuration
+  // RegInputs: the read data of last clock's ptr, from the configuration
   // header and from the memory map (the result words come on res_word_i).
   reg  [31:0] rd_cfg_q, rd_regs_q;
   wire [31:0] local_rd = t_cfg ? cfg_rd_data : regs_rd_data;
@@ -194,8 +194,8 @@ module rbcvr_pci_unit #(
                           (RegIn != 0 ? (t_cfg ? rd_cfg_q : rd_regs_q) : local_rd);
 
   rbcvr_pci_target #(
-    .REG_INPUTS    (RegIn),
-    .STREAM_RESULTS(STREAM_RESULTS != 0 ? 1 : 0)
+    .RegInputs    (RegIn),
+    .StreamResults(StreamResults != 0 ? 1 : 0)
   ) u_target (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
@@ -216,7 +216,7 @@ module rbcvr_pci_unit #(
     .devsel_n_o  (devsel_n_o),
     .ctl_oe_o    (t_ctl_oe),
     .mem_en_i    (mem_en),
-    // With REG_INPUTS the own address phase is already out of dec_ap.
+    // With RegInputs the own address phase is already out of dec_ap.
     .master_own_i(RegIn != 0 ? 1'b0 : m_own),
     .cfg_o       (t_cfg),
     .write_o     (t_write),
@@ -242,13 +242,13 @@ module rbcvr_pci_unit #(
   assign stop_oe_o = t_ctl_oe;
   assign devsel_oe_o = t_ctl_oe;
 
-  // Completed data phases as the registers see them: at once, or (REG_INPUTS)
+  // Completed data phases as the registers see them: at once, or (RegInputs)
   // a clock later with the data from the input flip-flops.
   // The configuration registers a write can reach, one-hot {15 interrupt,
   // 4 BAR0, 3 latency timer / cache line size, 1 command / status}.
-  localparam [5:0] CFG_CMD = 6'd1, CFG_MISC = 6'd3, CFG_BAR0 = 6'd4, CFG_INT = 6'd15;
+  localparam [5:0] CfgCmd = 6'd1, CfgMisc = 6'd3, CfgBar0 = 6'd4, CfgInt = 6'd15;
   function automatic [3:0] cfg_sel(input [5:0] num);
-    cfg_sel = {num == CFG_INT, num == CFG_BAR0, num == CFG_MISC, num == CFG_CMD};
+    cfg_sel = {num == CfgInt, num == CfgBar0, num == CfgMisc, num == CfgCmd};
   endfunction
   reg  [3:0] cfg_sel_r_q;
   reg        wr_r_q, rd_r_q, wr_cfg_r_q;
@@ -307,7 +307,7 @@ module rbcvr_pci_unit #(
   wire        p_ray_tail = RegIn != 0 ? ray_tail_r_q : t_ray_tail;
   wire        p_ray_valid = RegIn != 0 ? ray_valid_r_q : t_ray_valid;
   // The first phase's Retry and window end: asked in the clock of the
-  // claim with REG_INPUTS (the target keeps the answers), else at ptr.
+  // claim with RegInputs (the target keeps the answers), else at ptr.
   // (For a configuration cycle the answers are not used, so the address
   // needs no configuration form here.)
   wire [9:0]  chk_addr  = RegIn != 0 ? dec_ad[11:2] : t_ptr;
@@ -316,9 +316,9 @@ module rbcvr_pci_unit #(
   wire [9:0]  p_rd_addr = RegIn != 0 ? rd_addr_r_q : t_rd_addr;
 
   rbcvr_pci_config #(
-    .VENDOR_ID(VENDOR_ID),
-    .DEVICE_ID(DEVICE_ID),
-    .DEVSEL_TIMING(RegIn != 0 ? 2'b10 : 2'b01)
+    .VendorId(VendorId),
+    .DeviceId(DeviceId),
+    .DevselTiming(RegIn != 0 ? 2'b10 : 2'b01)
   ) u_config (
     .clk_i            (clk_i),
     .rst_ni           (rst_ni),
@@ -345,7 +345,7 @@ module rbcvr_pci_unit #(
 
   wire m_busy;
   rbcvr_pci_regs #(
-    .REG_INPUTS(RegIn)
+    .RegInputs(RegIn)
   ) u_regs (
     .clk_i             (clk_i),
     .rst_ni            (rst_ni),
@@ -398,7 +398,7 @@ module rbcvr_pci_unit #(
   wire [31:0] m_ad;
   wire        m_ad_oe, m_rx;
   rbcvr_pci_master #(
-    .REG_INPUTS(RegIn)
+    .RegInputs(RegIn)
   ) u_master (
     .clk_i            (clk_i),
     .rst_ni           (rst_ni),

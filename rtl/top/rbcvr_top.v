@@ -10,7 +10,7 @@
 // each VU's weight PROM (a synchronous 2^20 x 8 ROM: promN_data_i is the
 // data for the address promN_addr_o had in the previous clock).
 //
-// VUS = 1 builds the card with VU 0 only: VU 1's register window takes no
+// NumVus = 1 builds the card with VU 0 only: VU 1's register window takes no
 // ray (its shadow set never frees, so a ray write to it is retried), its
 // idle bit reads 1 and it never has a result.
 //
@@ -21,10 +21,10 @@
 `include "rbcvr_card_defs.vh"
 
 module rbcvr_top #(
-  parameter integer  VUS       = 2,
-  parameter integer  HIT_UNDER_MISS = 0,  // 1: the cache serves hits while a fill is on the bus
-  parameter [15:0]   VENDOR_ID = `RBCVR_CARD_VENDOR_ID,
-  parameter [15:0]   DEVICE_ID = `RBCVR_CARD_DEVICE_ID
+  parameter integer  NumVus       = 2,
+  parameter integer  HitUnderMiss = 0,  // 1: the cache serves hits while a fill is on the bus
+  parameter [15:0]   VendorId = `RBCVR_CARD_VENDOR_ID,
+  parameter [15:0]   DeviceId = `RBCVR_CARD_DEVICE_ID
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -78,7 +78,7 @@ module rbcvr_top #(
 );
   `include "rbcvr_vu_pkg.vh"
   localparam integer Units   = 2;      // VU slots of the PCI unit's map
-  localparam [1:0]   VuCount = VUS == 1 ? 2'd1 : 2'd2;
+  localparam [1:0]   VuCount = NumVus == 1 ? 2'd1 : 2'd2;
 
   // ---- Wires between the units ---------------------------------------------
   wire [1:0]         vu_wr_valid;
@@ -117,8 +117,8 @@ module rbcvr_top #(
 
   // ---- PCI-Interface Unit ---------------------------------------------------
   rbcvr_pci_unit #(
-    .VENDOR_ID(VENDOR_ID),
-    .DEVICE_ID(DEVICE_ID)
+    .VendorId(VendorId),
+    .DeviceId(DeviceId)
   ) u_pci (
     .clk_i             (clk_i),
     .rst_ni            (rst_ni),
@@ -198,7 +198,7 @@ module rbcvr_top #(
   );
 
   rbcvr_cache_ctrl #(
-    .HitUnderMiss(HIT_UNDER_MISS)
+    .HitUnderMiss(HitUnderMiss)
   ) u_cache (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
@@ -237,7 +237,7 @@ module rbcvr_top #(
   genvar u;
   generate
     for (u = 0; u < Units; u = u + 1) begin : g_vu
-      if (u < VUS) begin : g_on
+      if (u < NumVus) begin : g_on
         wire [79:0] res_acc;
         wire [59:0] res_count;
         wire [31:0] res_id;

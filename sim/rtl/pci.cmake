@@ -10,7 +10,7 @@ rbcvr_verilate(PREFIX Vrbcvr_pci_unit TOP rbcvr_pci_unit TRACE
   SOURCES ${RBCVR_RTL_PCI_SOURCES}
   INCLUDE_DIRS ${RBCVR_RTL_PCI_DIR})
 
-# The board's PCI device: the same unit (REG_INPUTS = 1) inside its pins.
+# The board's PCI device: the same unit (RegInputs = 1) inside its pins.
 rbcvr_verilate(PREFIX Vrbcvr_pci_device TOP rbcvr_pci_device TRACE
   SOURCES ${RBCVR_RTL_PCI_SOURCES} ${PROJECT_SOURCE_DIR}/rtl/board/rbcvr_pci_device.v
   INCLUDE_DIRS ${RBCVR_RTL_PCI_DIR} ${PROJECT_SOURCE_DIR}/rtl/board)

@@ -80,7 +80,7 @@ class RtlPciUnit {
 };
 
 // The board's PCI device (rtl/board/rbcvr_pci_device.v: the unit with
-// REG_INPUTS = 1, ports = the XC3195A's pins, docs/board.md) under Verilator.
+// RegInputs = 1, ports = the XC3195A's pins, docs/board.md) under Verilator.
 // Its neighbours are the caller's: `ld` is the resolved local data bus of this
 // clock (what a VU device drives there; the device's own drive is out().ld
 // with out().ld_oe), and the cache device's side of the fill interface.

@@ -91,7 +91,7 @@ struct RtlSystemOptions {
   int vus = 2;               // 1: the card built with one VU (Vrbcvr_board1, Vrbcvr_top1)
   // The k+1 card only. false: the paper's cache controller, one request at a
   // time (Vrbcvr_top); true: it serves the other VU's hits while a fill is on
-  // the bus (HIT_UNDER_MISS = 1, Vrbcvr_top_hum). With one VU both are the same.
+  // the bus (HitUnderMiss = 1, Vrbcvr_top_hum). With one VU both are the same.
   // The board's cache device has hit-under-miss built in (HitUnderMiss = 1).
   bool hit_under_miss = false;
   // The board only, two VUs: its cache device with the fill queue and

@@ -1,8 +1,8 @@
 # The whole card (rtl/top, top rbcvr_top: PCI unit, cache controller,
 # arbiter, VUs) verilated into rbcvr_rtl three times: two VUs with the
 # paper's cache controller, one request at a time (Vrbcvr_top), two VUs with
-# the hit-under-miss one (Vrbcvr_top_hum, -GHIT_UNDER_MISS=1) and one VU
-# (Vrbcvr_top1, -GVUS=1); and the cache controller alone in both kinds
+# the hit-under-miss one (Vrbcvr_top_hum, -GHitUnderMiss=1) and one VU
+# (Vrbcvr_top1, -GNumVus=1); and the cache controller alone in both kinds
 # (Vrbcvr_cache_ctrl, Vrbcvr_cache_ctrl_hum) for its own suite. Included by
 # sim/rtl/CMakeLists.txt.
 # The VU and PCI sources come from the same (cache) directories as their own
@@ -33,7 +33,7 @@ foreach(cfg "Vrbcvr_top;2;0" "Vrbcvr_top_hum;2;1" "Vrbcvr_top1;1;0")
   rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_top TRACE
     SOURCES ${RBCVR_RTL_TOP_SOURCES}
     INCLUDE_DIRS ${RBCVR_RTL_TOP_DIRS}
-    ARGS -GVUS=${vus} -GHIT_UNDER_MISS=${hum} --timescale 1ns/1ps)
+    ARGS -GNumVus=${vus} -GHitUnderMiss=${hum} --timescale 1ns/1ps)
 endforeach()
 
 foreach(cfg "Vrbcvr_cache_ctrl;0" "Vrbcvr_cache_ctrl_hum;1")

@@ -1,5 +1,5 @@
 // The board's PCI device (rtl/board/rbcvr_pci_device.v: rbcvr_pci_unit with
-// REG_INPUTS = 1 inside the XC3195A's pins) on one simulated PCI bus with the
+// RegInputs = 1 inside the XC3195A's pins) on one simulated PCI bus with the
 // host CPU, the host memory, the arbiter and the monitor, and with the board's
 // neighbours as stand-ins: the VU devices on the local data bus LD (a result
 // word driven the clock after res_rd, from a register, as rbcvr_vu_device
@@ -546,7 +546,7 @@ TEST(RtlPciDevice, FillWordsComeOnCdAClockAfterFillValid) {
   }
 }
 
-// A result burst streams (STREAM_RESULTS, the board's default): with no
+// A result burst streams (StreamResults, the board's default): with no
 // master wait states the card asserts TRDY# in consecutive clocks, the first
 // at A+4 (three clocks after the address: slow DEVSEL# and LD's clock), so
 // eight words take eight TRDY# clocks and no target wait state after the
@@ -658,7 +658,7 @@ TEST(RtlPciDevice, ResultBurstsWithMasterWaitStatesReturnTheSameWords) {
 // The bus clocks a ray costs the host on the board (as RtlPciTarget.
 // BusClocksPerRay measures the k+1 card's unit): slow DEVSEL# adds a clock
 // before the first data phase of every burst, and the result read's words
-// stream one a clock from A+4 (STREAM_RESULTS).
+// stream one a clock from A+4 (StreamResults).
 TEST(RtlPciDevice, BusClocksPerRay) {
   DeviceBench b(default_options(9));
   b.enumerate();

@@ -3,8 +3,8 @@
 // sim/rtl/rtl_system.cpp drives under Verilator. The PCI bus, the cache
 // SRAM and the observation outputs are the board's.
 module rbcvr_board_bench #(
-  parameter integer VUS = 2,
-  parameter [8*1024-1:0] IMAGE = "weights.hex"  // fallback; the harness passes +rbcvr_prom_image
+  parameter integer NumVus = 2,
+  parameter [8*1024-1:0] Image = "weights.hex"  // fallback; the harness passes +rbcvr_prom_image
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,
@@ -56,7 +56,7 @@ module rbcvr_board_bench #(
   wire [7:0]  prom0_data, prom1_data;
 
   rbcvr_weight_proms #(
-    .IMAGE(IMAGE)
+    .Image(Image)
   ) u_proms (
     .clk_i  (clk_i),
     .addr0_i(prom0_addr),
@@ -66,7 +66,7 @@ module rbcvr_board_bench #(
   );
 
   rbcvr_board #(
-    .VUS(VUS)
+    .NumVus(NumVus)
   ) u_board (
     .clk_i           (clk_i),
     .rst_ni          (rst_ni),

@@ -4,9 +4,9 @@
 // same bytes, so one array serves both read ports. Synchronous: data_o is
 // the byte at the address of the previous clock, as the VU's PROM interface
 // expects. A bench part, not an FPGA: no reset, no area. The harness names
-// the image at run time with +rbcvr_prom_image=PATH; IMAGE is the fallback.
+// the image at run time with +rbcvr_prom_image=PATH; Image is the fallback.
 module rbcvr_weight_proms #(
-  parameter [8*1024-1:0] IMAGE = "weights.hex"
+  parameter [8*1024-1:0] Image = "weights.hex"
 ) (
   input  wire        clk_i,
   input  wire [19:0] addr0_i,
@@ -22,7 +22,7 @@ module rbcvr_weight_proms #(
 
   reg [8*PathChars-1:0] image;
   initial begin
-    if (!$value$plusargs("rbcvr_prom_image=%s", image)) image = IMAGE;
+    if (!$value$plusargs("rbcvr_prom_image=%s", image)) image = Image;
     $readmemh(image, rom_q);
   end
 
