@@ -120,10 +120,21 @@
     $("img-ref").parentElement.hidden = !r.ref;
     $("img-diff").src = r.diff || "";
     $("img-diff").parentElement.hidden = !r.diff;
-    $("run-metrics").textContent = r.metrics
-      ? "PSNR " + fmt(r.metrics.psnr, 2) + " dB, SSIM " + fmt(r.metrics.ssim, 4) +
-        " (golden against ref, the PNGs as written: " + r.metrics.width + "x" + r.metrics.height +
-        "; render --compare-ref prints them at frame resolution, before the magnification)"
+    // The render's own numbers (frame resolution, from --stats) come first when
+    // the record has them; the PNGs' (after the magnification) are labelled apart.
+    const cr = r.stats && r.stats.compare_ref && r.stats.compare_ref.metrics && r.stats.compare_ref.metrics.composed
+      ? r.stats.compare_ref : null;
+    const parts = [];
+    if (cr)
+      parts.push("render --compare-ref at frame resolution " + cr.width + "x" + cr.height + ": PSNR " +
+                 fmt(cr.metrics.composed.psnr, 2) + " dB, SSIM " + fmt(cr.metrics.composed.ssim, 4) +
+                 " (golden against ref, as render printed them)");
+    if (r.metrics)
+      parts.push((cr ? "the PNGs as written, " : "golden against ref, the PNGs as written, ") + r.metrics.width + "x" +
+                 r.metrics.height + ": PSNR " + fmt(r.metrics.psnr, 2) + " dB, SSIM " + fmt(r.metrics.ssim, 4) +
+                 (cr ? " (after the magnification)"
+                     : " (render --compare-ref prints them at frame resolution, before the magnification; its --stats record holds those)"));
+    $("run-metrics").textContent = parts.length ? parts.join("; ")
       : r.ref ? "" : "no float reference beside this run (render --compare-ref)";
     const t = $("run-stats");
     t.textContent = "";

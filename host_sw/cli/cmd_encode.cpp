@@ -28,6 +28,7 @@ struct EncodeArgs {
   ShadingArgs shading;
   int threads = 0;
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
+  bool ignore_spacing = false;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -65,9 +66,9 @@ int run_encode(const EncodeArgs& a) {
   if (a.input.empty() == a.shaded.empty())
     throw Error("give either an input volume (IN.nii.gz or synthetic:NAME[:N]) or --shaded, not both or neither");
   if (!a.shaded.empty() && (!a.classify.labels.empty() || !a.classify.materials.empty() || a.classify.resample ||
-                            !a.shading.is_default()))
-    throw Error("--shaded: the pair is already classified and shaded; --labels, --materials, --resample, --lights, "
-                "--ambient and --smooth do not apply");
+                            !a.shading.is_default() || a.ignore_spacing))
+    throw Error("--shaded: the pair is already classified and shaded; --labels, --materials, --resample, "
+                "--ignore-spacing, --lights, --ambient and --smooth do not apply");
   if (a.window.size() != 2) throw Error("--window needs two percentiles LO HI");
   if (a.output.size() < 4 || a.output.compare(a.output.size() - 4, 4, ".rbc") != 0)
     throw Error("-o " + a.output + ": output must end in .rbc");
@@ -101,6 +102,7 @@ int run_encode(const EncodeArgs& a) {
     po.window_hi_pct = a.window[1];
     po.threads = a.threads;
     po.limits.max_voxels = a.max_voxels;
+    po.ignore_spacing = a.ignore_spacing;
     pre = preprocess(a.input, po);
     scene = std::move(pre.scene);
     geometry = pre.geometry;
@@ -131,8 +133,12 @@ int run_encode(const EncodeArgs& a) {
   const auto& d = pre.input_dims;
   if (from_volume) {
     std::printf("source      %s (%dx%dx%d)\n", a.input.c_str(), d[0], d[1], d[2]);
+    if (pre.made_isotropic)
+      std::printf("spacing     %.4g x %.4g x %.4g mm made isotropic (--ignore-spacing keeps the grid)\n",
+                  pre.source_spacing_mm[0], pre.source_spacing_mm[1], pre.source_spacing_mm[2]);
     if (pre.resampled)
-      std::printf("resampled   box filter to %dx%dx%d, spacing %.3g x %.3g x %.3g\n", img.nx, img.ny, img.nz,
+      std::printf("resampled   %s to %dx%dx%d, spacing %.3g x %.3g x %.3g\n",
+                  pre.made_isotropic ? "box filter / linear" : "box filter", img.nx, img.ny, img.nz,
                   pre.spacing[0], pre.spacing[1], pre.spacing[2]);
     std::printf("window      %g..%g -> 0..255 (percentiles %g, %g)\n", pre.window.lo, pre.window.hi,
                 a.window[0], a.window[1]);
@@ -173,6 +179,9 @@ const Registration reg{
       sub.add_option("--window", a->window, "percentiles mapped to 0 and 255")->expected(2)->capture_default_str();
       add_shading(sub, a->shading);
       add_threads(sub, a->threads);
+      sub.add_flag("--ignore-spacing", a->ignore_spacing,
+                   "take the NIfTI grid as cubic voxels whatever its pixdim (default: anisotropic voxels are "
+                   "resampled to isotropic ones, docs/preprocessing.md)");
       sub.add_option("--max-voxels", a->max_voxels, "input budget: voxels of one input volume, checked from its header")
           ->check(CLI::Range(uint64_t(1), uint64_t(1) << 36))
           ->capture_default_str();

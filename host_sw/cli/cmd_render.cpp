@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 #include "host_sw/render/camera.hpp"
+#include "host_sw/cli/camera_path.hpp"
 #include "host_sw/cli/command.hpp"
 #include "host_sw/cli/options.hpp"
 #include "host_sw/render/compose.hpp"
@@ -37,10 +39,12 @@ struct RenderArgs {
   double fov = NAN, step = 0.95, jitter = 0;
   std::string order = "blocks";
   bool compare_ref = false;
+  bool ignore_spacing = false;
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
   CLI::Option* fov_option = nullptr;  // given or not: NaN is refused, not taken as "unset"
   int threshold = -1, landing = -1, size = 256, block = 8, threads = 0, upscale = 2, rmax = kDefaultRmax, repeat = 1;
   int orbit = 0;  // > 0: that many frames around the target, -o is their directory
+  std::string path;  // a camera path file (camera_path.hpp): one frame a camera, -o is their directory
 };
 
 glm::dvec3 parse_vec3(const std::string& flag, const std::string& text) {
@@ -127,10 +131,10 @@ Camera orbit_camera(const Camera& c, int k, int n) {
 }
 
 // The files a run writes, so each can be checked against the inputs before any work.
-std::vector<std::string> output_paths(const RenderArgs& a) {
-  if (a.orbit > 0) {
+std::vector<std::string> output_paths(const RenderArgs& a, int sequence_frames) {
+  if (sequence_frames > 0) {
     std::vector<std::string> out;
-    for (int k = 0; k < a.orbit; ++k) out.push_back(orbit_frame_path(a.out_png, k));
+    for (int k = 0; k < sequence_frames; ++k) out.push_back(orbit_frame_path(a.out_png, k));
     return out;
   }
   std::vector<std::string> out{a.out_png};
@@ -145,16 +149,38 @@ std::vector<std::string> output_paths(const RenderArgs& a) {
   return out;
 }
 
+// The --stats record; with --compare-ref it also holds golden against ref at
+// frame resolution, the numbers render prints (rbcvr view shows them beside
+// its own, which are of the magnified PNGs).
+std::string render_stats(const RenderOutput& out, const std::string& backend, const RenderTiming& timing,
+                         const RefComparison* cmp) {
+  std::string text = stats_json(out, backend, &timing);
+  if (!cmp) return text;
+  nlohmann::json j = nlohmann::json::parse(text);
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const RefMetric& m : cmp->metrics)
+    metrics[m.frame] = {{"psnr", std::isfinite(m.psnr) ? nlohmann::json(m.psnr) : nlohmann::json("inf")},
+                        {"ssim", m.ssim}};
+  j["compare_ref"] = {{"width", cmp->golden_image.width}, {"height", cmp->golden_image.height}, {"metrics", metrics}};
+  return j.dump(1) + "\n";
+}
+
 int run_render(const RenderArgs& a) {
-  if (a.orbit > 0 && (a.compare_ref || !a.save_frames.empty() || !a.stats.empty() || !a.export_dir.empty() ||
-                      a.repeat > 1))
-    throw Error("--orbit " + std::to_string(a.orbit) + " writes only the frames: --compare-ref, --save-frames, "
+  if (a.orbit > 0 && !a.path.empty())
+    throw Error("--orbit " + std::to_string(a.orbit) + " and --path " + a.path + ": give one of them");
+  const std::string sequence = a.orbit > 0 ? "--orbit " + std::to_string(a.orbit) : "--path " + a.path;
+  if ((a.orbit > 0 || !a.path.empty()) && (a.compare_ref || !a.save_frames.empty() || !a.stats.empty() ||
+                                          !a.export_dir.empty() || a.repeat > 1))
+    throw Error(sequence + " writes only the frames: --compare-ref, --save-frames, "
                 "--stats, --export-vectors and --repeat are for one frame");
+  // The path's syntax is checked before any work; its cameras once the scene's size is known.
+  const std::vector<PathEntry> path_entries = a.path.empty() ? std::vector<PathEntry>{} : read_camera_path(a.path);
+  const int sequence_frames = a.orbit > 0 ? a.orbit : int(path_entries.size());
   // Every output goes to a temporary, renamed when the whole run succeeded.
-  OutputTransaction outputs({a.source, a.classify.labels});
+  OutputTransaction outputs({a.source, a.classify.labels, a.path});
   {
     std::vector<std::string> seen;
-    for (const std::string& p : output_paths(a)) {
+    for (const std::string& p : output_paths(a, sequence_frames)) {
       check_output_path(p);
       for (const std::string& q : seen)
         if (std::filesystem::weakly_canonical(std::filesystem::absolute(p)) ==
@@ -169,6 +195,7 @@ int run_render(const RenderArgs& a) {
   apply_classify(a.classify, so.preprocess);
   apply_shading(a.shading, so.preprocess);
   so.preprocess.threads = a.threads;
+  so.preprocess.ignore_spacing = a.ignore_spacing;
   so.encode.encoder = parse_encoder(a.encoder);
   so.encode.threshold = a.threshold >= 0 ? a.threshold : kSurfaceThreshold;
   ComposeOptions co;
@@ -178,9 +205,10 @@ int run_render(const RenderArgs& a) {
     throw Error("--compare-ref: " + a.source + " is an .rbc; the float reference needs the uncompressed scene "
                 "(give the NIfTI volume or synthetic:NAME)");
   if (is_rbc_path(a.source) && (!a.classify.labels.empty() || !a.classify.materials.empty() || a.classify.resample ||
-                                !a.shading.is_default() || a.encoder != "btc"))
-    throw Error(a.source + " is already encoded: --labels, --materials, --resample, --lights, --ambient, --smooth "
-                "and --encoder make one from a NIfTI source (the material properties P[0..3] are --properties)");
+                                !a.shading.is_default() || a.encoder != "btc" || a.ignore_spacing))
+    throw Error(a.source + " is already encoded: --labels, --materials, --resample, --ignore-spacing, --lights, "
+                "--ambient, --smooth and --encoder make one from a NIfTI source (the material properties P[0..3] are "
+                "--properties)");
   const LoadedScene scene = load_scene(a.source, so);
   const RenderRequest req = make_request(a, scene.image);
   BackendOptions bo = a.backend.options;
@@ -190,18 +218,24 @@ int run_render(const RenderArgs& a) {
   bo.trace_path = scale::rank_path(bo.trace_path);
   auto backend = scale::split_over_ranks(make_backend(a.backend.name, bo), req.rays.block);
   RenderOutput out;
-  if (a.orbit > 0) {
+  if (sequence_frames > 0) {
+    std::vector<Camera> cameras;
+    if (a.orbit > 0)
+      for (int k = 0; k < a.orbit; ++k) cameras.push_back(orbit_camera(req.camera, k, a.orbit));
+    else
+      cameras = resolve_camera_path(a.path, path_entries, req.camera);  // before the directory is made
     // Only rank 0 writes (under mpirun every rank runs the loop, each frame's blocks split).
     if (scale::is_root()) make_dirs(a.out_png);
-    for (int k = 0; k < a.orbit; ++k) {
+    for (size_t k = 0; k < cameras.size(); ++k) {
       RenderRequest rk = req;
-      rk.camera = orbit_camera(req.camera, k, a.orbit);
+      rk.camera = cameras[k];
       render_timed(scene.image, rk, *backend, 1, out);
-      if (scale::is_root()) write_png(orbit_frame_path(a.out_png, k), compose(out.frames, co));
+      if (scale::is_root()) write_png(orbit_frame_path(a.out_png, int(k)), compose(out.frames, co));
     }
     if (!scale::is_root()) return 0;
     outputs.commit();
-    std::printf("rendered %d orbit frames -> %s\n", a.orbit, orbit_frame_path(a.out_png, 0).c_str());
+    std::printf("rendered %zu %s frames -> %s\n", cameras.size(), a.orbit > 0 ? "orbit" : "path",
+                orbit_frame_path(a.out_png, 0).c_str());
     return 0;
   }
   const RenderTiming timing = render_timed(scene.image, req, *backend, a.repeat, out);
@@ -219,7 +253,7 @@ int run_render(const RenderArgs& a) {
     write_png(ref_png_path(a.out_png), upscale_bilinear(cmp.ref_image, co.upscale));
   }
   if (!a.save_frames.empty()) write_frames(a.save_frames, out.frames);
-  if (!a.stats.empty()) write_file_atomic(a.stats, stats_json(out, backend->name(), &timing));
+  if (!a.stats.empty()) write_file_atomic(a.stats, render_stats(out, backend->name(), timing, a.compare_ref ? &cmp : nullptr));
   if (!a.export_dir.empty()) export_vectors(a.export_dir, scene, out);
   outputs.commit();
   // The first frame of a process is cold (fresh memory, caches, the thread
@@ -280,10 +314,16 @@ const Registration reg(
                      "render N frames on a circle about the up axis through the target (the eye's distance and "
                      "height kept); -o is then a directory of frame_0000.png ...")
           ->check(CLI::Range(1, 3600));
+      sub.add_option("--path", a->path,
+                     "render one frame per camera of FILE (a line: eye target up fov, each X,Y,Z or DEG, or - for "
+                     "the render's own; docs/rendering.md); -o is then a directory of frame_0000.png ...");
       add_rmax(sub, a->rmax);
       add_classify(sub, a->classify);
       add_shading(sub, a->shading);
       add_encoder(sub, a->encoder);
+      sub.add_flag("--ignore-spacing", a->ignore_spacing,
+                   "take the NIfTI grid as cubic voxels whatever its pixdim (default: anisotropic voxels are "
+                   "resampled to isotropic ones, docs/preprocessing.md)");
       sub.add_option("--max-voxels", a->max_voxels, "input budget: voxels of one input volume, checked from its header")
           ->check(CLI::Range(uint64_t(1), uint64_t(1) << 36))
           ->capture_default_str();

@@ -1,6 +1,8 @@
 #include "host_sw/formats/nifti_io.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <sys/stat.h>
@@ -225,6 +227,9 @@ RawVolume parse_nifti(const std::vector<uint8_t>& file, const std::string& what,
   v.dx = spacing(hd.pixdim[1]);
   v.dy = spacing(hd.pixdim[2]);
   v.dz = spacing(hd.pixdim[3]);
+  for (int i = 0; i < 3; ++i) v.pixdim[i] = hd.pixdim[i + 1];
+  // A 1D or 2D file has no width along its missing axes: one voxel of 1 there.
+  for (int i = std::max<int>(hd.dim[0], 0); i < 3; ++i) v.pixdim[i] = 1;
   v.geometry = hd.geometry;
   if (allow_large) {
     const int dims[3] = {v.nx, v.ny, v.nz};
@@ -306,6 +311,36 @@ Volume8 read_nifti_u8(const std::string& path, const InputLimits& limits, NiftiG
     v.data[i] = uint8_t(f);
   }
   return v;
+}
+
+std::array<double, 3> voxel_spacing_mm(const RawVolume& raw, const std::string& what) {
+  const int unit = raw.geometry.xyzt_units & 0x07;  // XYZT_TO_SPACE
+  double scale = 1;
+  const char* unit_name = "mm";
+  if (unit == NIFTI_UNITS_METER) { scale = 1000; unit_name = "m"; }
+  else if (unit == NIFTI_UNITS_MICRON) { scale = 0.001; unit_name = "um"; }
+  const std::string hint = " (render the grid as cubic voxels with --ignore-spacing)";
+  std::array<double, 3> mm{};
+  for (int i = 0; i < 3; ++i) {
+    const float p = raw.pixdim[i];
+    const std::string field = "pixdim[" + std::to_string(i + 1) + "] " + std::to_string(p);
+    if (!std::isfinite(p) || p <= 0)
+      throw Error(what + ": " + field + " is not a positive voxel width (NIfTI-1 requires pixdim[1..3] > 0)" + hint);
+    mm[size_t(i)] = double(p) * scale;
+    if (mm[size_t(i)] > kMaxSpacingMm)
+      throw Error(what + ": " + field + " " + unit_name + " is a voxel wider than " +
+                  std::to_string(int(kMaxSpacingMm)) + " mm (xyzt_units " + std::to_string(raw.geometry.xyzt_units) +
+                  ")" + hint);
+  }
+  const double lo = std::min({mm[0], mm[1], mm[2]}), hi = std::max({mm[0], mm[1], mm[2]});
+  if (hi / lo > kMaxSpacingRatio) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, ": pixdim[1..3] %g x %g x %g: the ratio of the largest to the smallest voxel width"
+                  " is %g, over %g", double(raw.pixdim[0]), double(raw.pixdim[1]), double(raw.pixdim[2]), hi / lo,
+                  kMaxSpacingRatio);
+    throw Error(what + buf + hint);
+  }
+  return mm;
 }
 
 void write_nifti_u8(const std::string& path, const Volume8& v, float dx, float dy, float dz,

@@ -34,7 +34,8 @@ struct NiftiGeometry {
 // A volume as stored: voxel values converted to float, plus what the file said.
 struct RawVolume {
   int nx = 0, ny = 0, nz = 0;
-  float dx = 1, dy = 1, dz = 1;  // voxel spacing (pixdim), for shading and cameras
+  float dx = 1, dy = 1, dz = 1;  // voxel spacing (pixdim; 1 where it is not a positive finite number)
+  float pixdim[3] = {1, 1, 1};   // pixdim[1..3] as stored, for the checks of voxel_spacing_mm
   std::string datatype;          // "uint8", "int16", "uint16", "float32"
   std::vector<float> data;       // x fastest, scl_slope/scl_inter applied
   NiftiGeometry geometry;
@@ -52,6 +53,15 @@ RawVolume parse_nifti(const std::vector<uint8_t>& file_bytes, const std::string&
 // material tags as written by write_nifti_u8).
 Volume8 read_nifti_u8(const std::string& path, const InputLimits& limits = {},
                       NiftiGeometry* geometry = nullptr);
+
+// The voxel spacing of `raw` in millimetres (pixdim[1..3] scaled by the spatial
+// unit of xyzt_units: metre, micron, or mm; unknown is taken as mm). NIfTI-1
+// requires pixdim[i] positive; a spacing that is not a positive finite number,
+// over kMaxSpacingMm, or whose largest / smallest ratio is over kMaxSpacingRatio
+// is refused naming `what`, the field and its value.
+inline constexpr double kMaxSpacingMm = 100;
+inline constexpr double kMaxSpacingRatio = 64;
+std::array<double, 3> voxel_spacing_mm(const RawVolume& raw, const std::string& what);
 
 // Writes a uint8 volume (atomically: no partial file on failure). With a
 // geometry, its qform/sform and units are kept (spacing is dx, dy, dz).

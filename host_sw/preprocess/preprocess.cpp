@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "host_sw/preprocess/classify.hpp"
 #include "host_sw/common/error.hpp"
@@ -77,11 +78,30 @@ Preprocessed preprocess(const std::string& source, const PreprocessOptions& opt)
       label_values = std::move(lab.data);
       p.seconds_load += seconds_since(t0);
     }
-    const auto fitted = fitted_dims(p.input_dims, kMaxAxis);
-    if (fitted != p.input_dims) {  // only reachable with opt.resample (read_nifti refuses otherwise)
+    // The VU and the RBC format address a cubic grid; anisotropic voxels are
+    // made cubic here, so every model renders the same grid unchanged.
+    std::array<int, 3> grid = p.input_dims;
+    if (!opt.ignore_spacing) {
+      p.source_spacing_mm = voxel_spacing_mm(raw, source);
+      grid = isotropic_dims(p.input_dims, p.source_spacing_mm);
+      p.made_isotropic = grid != p.input_dims;
+      if (p.made_isotropic && !opt.resample)
+        for (int a = 0; a < 3; ++a)
+          if (grid[size_t(a)] > kMaxAxis) {
+            char sp[96];
+            std::snprintf(sp, sizeof sp, "%g x %g x %g mm", p.source_spacing_mm[0], p.source_spacing_mm[1],
+                          p.source_spacing_mm[2]);
+            throw Error(source + ": voxel spacing " + sp + " made isotropic gives " + "xyz"[a] + " " +
+                        std::to_string(grid[size_t(a)]) + " voxels (grid " + dims_text(grid[0], grid[1], grid[2]) +
+                        "), over the accelerator's " + std::to_string(kMaxAxis) +
+                        " per axis; give --resample to downsample it to fit, or --ignore-spacing");
+          }
+    }
+    const auto fitted = fitted_dims(grid, kMaxAxis);
+    if (fitted != p.input_dims) {  // anisotropic, or --resample (read_nifti refuses large axes otherwise)
       t0 = std::chrono::steady_clock::now();
       if (!label_values.empty()) label_values = nearest_resample(label_values, p.input_dims, fitted);
-      raw = box_resample(raw, fitted, opt.threads);
+      raw = resample_volume(raw, fitted, opt.threads);
       p.resampled = true;
       p.geometry = {};  // the source's affine no longer describes this grid
       p.seconds_resample = seconds_since(t0);

@@ -20,6 +20,7 @@ struct PreprocessOptions {
   std::string materials;     // classification spec (docs/preprocessing.md); "" = default for the source
   double window_lo_pct = 0.5, window_hi_pct = 99.5;  // percentile window to 8 bits
   bool resample = false;     // allow (and perform) downsampling of axes over 256
+  bool ignore_spacing = false;  // take the NIfTI grid as cubic voxels, whatever its pixdim (--ignore-spacing)
   int lights = 6;            // directional lights at infinity
   double ambient = 0.15;     // ambient term of the shading
   int smooth_order = 6;      // binomial smoothing before the gradient (shade.hpp kSmoothOrder; a sweep axis)
@@ -38,7 +39,9 @@ struct Preprocessed {
   std::string materials_spec;             // canonical spelling of `materials`
   Window window;                          // stored values mapped to 0 and 255
   std::array<int, 3> input_dims{0, 0, 0};  // before resampling
-  bool resampled = false;
+  bool resampled = false;                 // the grid was changed (isotropic and/or downsampled)
+  bool made_isotropic = false;            // anisotropic pixdim resampled to cubic voxels
+  std::array<double, 3> source_spacing_mm{1, 1, 1};  // pixdim in mm as read (1 with ignore_spacing)
   NiftiGeometry geometry;                 // the source's qform/sform (none for synthetic or resampled)
   double seconds_resample = 0, seconds_window = 0;
   size_t material_voxels[kMaterials] = {0, 0, 0, 0};

@@ -17,11 +17,28 @@ struct Taps {
   std::vector<std::vector<float>> w;    // per output: weights of first, first+1, ...
 };
 
-Taps box_taps(int n_in, int n_out) {
+// Shrinking an axis (n_out < n_in) averages the input voxels each output
+// interval covers (a box filter, exact fractional end weights); growing it
+// (n_out > n_in, the thick slices of an anisotropic scan made isotropic) would
+// make a box filter a staircase of repeated slices, so each output voxel
+// interpolates linearly between the two input voxels about its centre, both
+// grids cell-centred: output i sits at input coordinate (i + 0.5) n_in / n_out - 0.5.
+Taps axis_taps(int n_in, int n_out) {
   Taps t;
   const double f = double(n_in) / n_out;
   t.first.resize(size_t(n_out));
   t.w.resize(size_t(n_out));
+  if (n_out > n_in) {
+    for (int i = 0; i < n_out; ++i) {
+      const double u = std::clamp((i + 0.5) * f - 0.5, 0.0, double(n_in - 1));
+      const int j0 = std::min(n_in - 1, int(std::floor(u)));
+      const double frac = u - j0;
+      t.first[size_t(i)] = j0;
+      t.w[size_t(i)].push_back(float(1 - frac));
+      if (j0 + 1 < n_in && frac > 0) t.w[size_t(i)].push_back(float(frac));
+    }
+    return t;
+  }
   for (int i = 0; i < n_out; ++i) {
     const double a = i * f, b = (i + 1) * f;
     const int j0 = int(std::floor(a)), j1 = std::min(n_in - 1, int(std::ceil(b)) - 1);
@@ -46,10 +63,10 @@ std::array<int, 3> fitted_dims(const std::array<int, 3>& dims, int max_axis) {
   return out;
 }
 
-RawVolume box_resample(const RawVolume& in, const std::array<int, 3>& out_dims, int threads) {
+RawVolume resample_volume(const RawVolume& in, const std::array<int, 3>& out_dims, int threads) {
   const int nx = in.nx, ny = in.ny, nz = in.nz;
   const int ox = out_dims[0], oy = out_dims[1], oz = out_dims[2];
-  const Taps tx = box_taps(nx, ox), ty = box_taps(ny, oy), tz = box_taps(nz, oz);
+  const Taps tx = axis_taps(nx, ox), ty = axis_taps(ny, oy), tz = axis_taps(nz, oz);
   // Separable: x, then y, then z; each pass is independent per output line.
   std::vector<float> ax(size_t(ox) * ny * nz);
   parallel_for(size_t(ny) * nz, threads, [&](size_t row) {
@@ -91,6 +108,16 @@ RawVolume box_resample(const RawVolume& in, const std::array<int, 3>& out_dims, 
       for (size_t i = 0; i < plane; ++i) dst[i] += w[k] * src[i];
     }
   }, 1);
+  return out;
+}
+
+std::array<int, 3> isotropic_dims(const std::array<int, 3>& dims, const std::array<double, 3>& spacing_mm) {
+  const double lo = std::min({spacing_mm[0], spacing_mm[1], spacing_mm[2]});
+  const double hi = std::max({spacing_mm[0], spacing_mm[1], spacing_mm[2]});
+  if (hi <= lo * (1 + kIsotropicTolerance)) return dims;
+  std::array<int, 3> out{};
+  for (int a = 0; a < 3; ++a)
+    out[size_t(a)] = std::max(dims[size_t(a)], int(std::lround(dims[size_t(a)] * spacing_mm[size_t(a)] / lo)));
   return out;
 }
 

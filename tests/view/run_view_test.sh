@@ -28,7 +28,7 @@ rm -rf "$W"
 mkdir -p "$W/runs"
 # Translucent spheres: the opaque register and an accumulator both carry the image.
 "$B" render synthetic:spheres:48 --mode translucent --size 48 --compare-ref \
-  --save-frames "$W/runs/spheres.frames" --stats "$W/runs/spheres.json" -o "$W/runs/spheres.png"
+  --save-frames "$W/runs/spheres.frames" --stats "$W/runs/spheres.json" -o "$W/runs/spheres.png" | tee "$W/spheres.log"
 "$B" render synthetic:marschner-lobb:32 --size 40 --compare-ref \
   --save-frames "$W/runs/ml.frames" --stats "$W/runs/ml.json" -o "$W/runs/ml.png"
 weights=0.5,1.75,0.35,2,0
@@ -43,5 +43,5 @@ upscale=3
 RBCVR_CHROMIUM=$CHROMIUM node "$SRC/tests/view/view_test.mjs" --page "$W/view/index.html" --web "$SRC/web" \
   --render-png "$W/runs/spheres.png" --compose-png "$W/compose.png" \
   --weights $weights --percentile $percentile --upscale $upscale \
-  --sweep "$W/sweep.jsonl" --vus 2 --walk-frames 6 --volume-dims 27,22,19 \
+  --render-log "$W/spheres.log" --sweep "$W/sweep.jsonl" --vus 2 --walk-frames 6 --volume-dims 27,22,19 \
   --screenshot "$SHOT"

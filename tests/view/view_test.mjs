@@ -101,6 +101,15 @@ try {
 
   const run = await page.evaluate((n) => window.rbcvrView.selectRun(n), args.run || "spheres");
   check(run >= 0, "run " + (args.run || "spheres") + " is in the page");
+  // The run's metrics show render --compare-ref's own numbers (frame
+  // resolution, carried by its --stats record), as render printed them.
+  if (args["render-log"]) {
+    const line = fs.readFileSync(args["render-log"], "utf8").split("\n").find((l) => l.startsWith("ref composed"));
+    const m = line && line.match(/PSNR\s+([0-9.]+) dB\s+SSIM ([0-9.]+)/);
+    const text = await page.textContent("#run-metrics");
+    check(m && text.includes("frame resolution") && text.includes("PSNR " + m[1] + " dB, SSIM " + m[2]),
+          "run metrics show render's printed PSNR/SSIM (" + (m ? m[1] + " dB, " + m[2] : "no line in the log") + "): " + text);
+  }
   // The re-blend at the render's settings (weights 1, percentile 99, x2) is the render's PNG.
   sameImage(await canvasGrey(page), readGreyPng(args["render-png"]), "re-blend at the render's settings = render's PNG");
 
