@@ -193,7 +193,10 @@ TEST(Outputs, ExportedVolumesKeepTheSourceGeometry) {
     nifti_image_free(im);
   }
   std::string log;
-  ASSERT_EQ(cli("encode " + d + "/src.nii.gz --export-shaded " + d + "/D -o " + d + "/s.rbc", &log), 0) << log;
+  // The source's voxels are 2 x 1 x 1 mm: --ignore-spacing keeps its grid, which
+  // the affine describes (made isotropic, the grid is new and the affine dropped).
+  ASSERT_EQ(cli("encode " + d + "/src.nii.gz --ignore-spacing --export-shaded " + d + "/D -o " + d + "/s.rbc", &log), 0)
+      << log;
   for (const char* f : {"/D/shaded.nii.gz", "/D/materials.nii.gz"}) {
     nifti_image* im = nifti_image_read((d + f).c_str(), 0);
     ASSERT_NE(im, nullptr);

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "host_sw/common/file_io.hpp"
 #include "host_sw/render/camera.hpp"
 #include "tests/support.hpp"
@@ -99,4 +101,35 @@ TEST(RenderPath, MalformedFileRefusedNamingFileLineAndFieldNothingWritten) {
   EXPECT_NE(log.find("give one of them"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(d + "/out"));
   EXPECT_FALSE(fs::exists(d + "/s.json"));
+}
+
+// render --stats with --compare-ref carries golden against ref at frame
+// resolution: the numbers render prints, which rbcvr view shows as the render's.
+TEST(RenderStats, CompareRefMetricsAreInTheStatsRecord) {
+  const std::string d = test::temp_dir("stats_ref");
+  std::string log;
+  ASSERT_EQ(cli("render synthetic:spheres:32 --size 40 --mode translucent --compare-ref --stats " + d + "/s.json -o " + d +
+                    "/a.png",
+                &log),
+            0)
+      << log;
+  const auto text = read_file(d + "/s.json");
+  const auto s = nlohmann::json::parse(std::string(text.begin(), text.end()));
+  ASSERT_TRUE(s.contains("compare_ref")) << s.dump();
+  EXPECT_EQ(s["compare_ref"]["width"].get<int>(), 40);  // the frame, not the 80x80 PNG
+  EXPECT_EQ(s["compare_ref"]["height"].get<int>(), 40);
+  int lines = 0;
+  for (const auto& [frame, m] : s["compare_ref"]["metrics"].items()) {
+    char want[160];
+    std::snprintf(want, sizeof want, "ref %-9s PSNR %6.2f dB  SSIM %.4f\n", frame.c_str(), m["psnr"].get<double>(),
+                  m["ssim"].get<double>());
+    EXPECT_NE(log.find(want), std::string::npos) << want << log;
+    ++lines;
+  }
+  EXPECT_GE(lines, 2);  // composed and at least one frame
+  EXPECT_TRUE(s["compare_ref"]["metrics"].contains("composed"));
+  // Without --compare-ref the record is as before.
+  ASSERT_EQ(cli("render synthetic:spheres:32 --size 40 --stats " + d + "/t.json -o " + d + "/b.png", &log), 0) << log;
+  const auto t = read_file(d + "/t.json");
+  EXPECT_FALSE(nlohmann::json::parse(std::string(t.begin(), t.end())).contains("compare_ref"));
 }
