@@ -79,7 +79,6 @@ rbcvr_layer(render     DIR host_sw/render   DEPS vu tables formats common PRIVAT
 target_link_libraries(rbcvr_render PUBLIC glm::glm)
 rbcvr_layer(ref        DIR host_sw/ref      DEPS render vu tables formats common)
 rbcvr_layer(perf       DIR host_sw/perf     DEPS render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
-rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # host_sw/scale: the MPI layer (docs/scale.md): the world of ranks,
 # the dynamic work queue, a frame's blocks over ranks. Optional: without MPI
 # it is a one-process stub of the same interface.
@@ -93,6 +92,8 @@ if(RBCVR_MPI AND MPI_CXX_FOUND)
 else()
   set(RBCVR_HAVE_MPI OFF)
 endif()
+# host_sw/study: the sweep, the plan (docs/sweep.md); a sweep goes over MPI ranks through scale.
+rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render scale vu tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # hls/: the synthesizable unit; it links nothing and includes only hls/.
 rbcvr_layer(hls        DIR hls)
 # hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.

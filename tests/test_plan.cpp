@@ -23,12 +23,12 @@ TEST(Plan, PicksTheCheapestPointThatMeetsTheTarget) {
                                         point("a", "slow-best", 45, 9e6), point("b", "other", 50, 1)};
   const Plan p = make_plan(pts, "a", 38);
   ASSERT_TRUE(p.chosen);
-  EXPECT_EQ(p.chosen->key, "mid-ok");
+  EXPECT_EQ(p.chosen->point.key, "mid-ok");
   EXPECT_EQ(p.fastest->key, "fast-bad");
   EXPECT_EQ(p.considered, 3u);
   EXPECT_EQ(p.meeting, 2u);
   EXPECT_NE(describe_plan(p, "a", 38).find("too inaccurate"), std::string::npos);
-  EXPECT_EQ(make_plan(pts, "a", 44).chosen->key, "slow-best");
+  EXPECT_EQ(make_plan(pts, "a", 44).chosen->point.key, "slow-best");
 }
 
 TEST(Plan, SaysWhichRayOrderItChose) {
@@ -36,7 +36,7 @@ TEST(Plan, SaysWhichRayOrderItChose) {
   pts[1].config.order = "hilbert";
   const Plan p = make_plan(pts, "a", 38);
   ASSERT_TRUE(p.chosen);
-  EXPECT_EQ(p.chosen->key, "hilbert");
+  EXPECT_EQ(p.chosen->point.key, "hilbert");
   const std::string text = describe_plan(p, "a", 38);
   EXPECT_NE(text.find("chosen: encoder btc"), std::string::npos) << text;
   EXPECT_NE(text.find("hilbert order"), std::string::npos) << text;
@@ -54,14 +54,14 @@ TEST(Plan, RanksByTheBestModelEveryPointHas) {
   pts[1].clocked.ns = 1.8e6;
   Plan p = make_plan(pts, "a", 38);
   EXPECT_EQ(p.ranked_by, RankModel::kRtl);
-  EXPECT_EQ(p.chosen->key, "two-vus");
+  EXPECT_EQ(p.chosen->point.key, "two-vus");
   const std::string text = describe_plan(p, "a", 38);
   EXPECT_NE(text.find("co-simulated board"), std::string::npos) << text;
   EXPECT_NE(text.find("(1.00 ms)"), std::string::npos) << text;  // the board's time, not the model's 3 ms
   pts[1].rtl.ns = 0;  // one point lacks the RTL: the clocked model ranks
   p = make_plan(pts, "a", 38);
   EXPECT_EQ(p.ranked_by, RankModel::kClocked);
-  EXPECT_EQ(p.chosen->key, "one-vu");
+  EXPECT_EQ(p.chosen->point.key, "one-vu");
   pts[1].clocked.ns = 0;
   EXPECT_EQ(make_plan(pts, "a", 38).ranked_by, RankModel::kTransaction);
 }
@@ -129,10 +129,10 @@ TEST(Plan, ClippedRaysWinWhenCheaperAndThePlanSaysWhatTheySaved) {
   const std::vector<PointResult> pts = {plain, clipped};
   const Plan p = make_plan(pts, "a", 38);
   ASSERT_TRUE(p.chosen);
-  EXPECT_EQ(p.chosen->key, "clipped");
+  EXPECT_EQ(p.chosen->point.key, "clipped");
   const std::string why = describe_plan(p, "a", 38);
   EXPECT_NE(why.find("600 of 1000 raypoints (40.0% saved)"), std::string::npos) << why;
-  EXPECT_EQ(make_plan(pts, "a", 38, PlanFilter{"", "off"}).chosen->key, "plain");
+  EXPECT_EQ(make_plan(pts, "a", 38, PlanFilter{"", "off"}).chosen->point.key, "plain");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include <fstream>
+#include <tuple>
 
 #include "host_sw/common/error.hpp"
 #include "host_sw/study/sweep.hpp"
@@ -181,6 +182,88 @@ TEST(SweepVariants, RampAndSmoothingRepreprocessTheScene) {
   EXPECT_THROW(p.scene(-1, 3), Error);  // odd order
 }
 
+// The axis table spells a point exactly as the hand-written key, command and
+// record did before it (strings written by the code the table replaced), and
+// the grid is the same product in the same order.
+TEST(SweepAxes, KeysCommandsAndGridAreThoseOfBefore) {
+  SceneSpec ml;
+  ml.name = "ml";
+  const std::vector<SweepConfig> g = sweep_grid({{"--encoder", "interp"}, {"--rmax", "0"}, {"--cue", "off"},
+                                                 {"--lines", "96"}, {"--vus", "2"}, {"--size", "16"},
+                                                 {"--order", "hilbert"}, {"--landing-run", "scaled"},
+                                                 {"--threshold", "30"}, {"--offset-bits", "3"}, {"--ramp", "20"},
+                                                 {"--smooth", "10"}, {"--ambient", "0.2"}, {"--clip", "on"}});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(point_key(ml, g[0]), "ml|interp|r0|s0.95|cue0|manhattan96|b8|v2|n16|L-2|q0|T30|ob3|ramp20|sm10|ka20|clip|hilbert");
+  EXPECT_EQ(point_command("suite.json", ml, g[0]),
+            "rbcvr sweep --suite suite.json --scenes ml --encoder interp --rmax 0 --step 0.95 --cue off --cache "
+            "manhattan --lines 96 --block 8 --vus 2 --size 16 --order hilbert --landing-run scaled --threshold 30 "
+            "--offset-bits 3 --ramp 20 --smooth 10 --ambient 0.2 --clip on -o point.jsonl");
+  SceneSpec sph;
+  sph.name = "sph";
+  const std::vector<SweepConfig> q =
+      sweep_grid({{"--block", "4"}, {"--size", "16"}, {"--offset-bits", "4"}, {"--ref-cue-8bit", "1"}});
+  ASSERT_EQ(q.size(), 1u);
+  EXPECT_EQ(point_key(sph, q[0]), "sph|btc|r3|s0.95|cue1|manhattan384|b4|v1|n16|L-1|q1|ob4");
+  EXPECT_EQ(point_command("suite.json", sph, q[0]),
+            "rbcvr sweep --suite suite.json --scenes sph --encoder btc --rmax 3 --step 0.95 --cue on --cache manhattan "
+            "--lines 384 --block 4 --vus 1 --size 16 --ref-cue-8bit --offset-bits 4 -o point.jsonl");
+  const std::vector<SweepConfig> m = sweep_grid({{"--size", "16"}, {"--clocked", "1"}, {"--rtl", "1"}});
+  EXPECT_EQ(point_key(sph, m[0]), "sph|btc|r3|s0.95|cue1|manhattan384|b8|v1|n16|L-1|q0|clocked|rtl");
+  // The product: the first axis outermost, the order of the values kept.
+  const std::vector<SweepConfig> p = sweep_grid({{"--encoder", "btc,mse"}, {"--rmax", "0,2"}, {"--threshold", "mode,30"}});
+  ASSERT_EQ(p.size(), 8u);
+  EXPECT_EQ(p[0].encoder, "btc");
+  EXPECT_EQ(p[1].threshold, 30);
+  EXPECT_EQ(p[2].rmax, 2);
+  EXPECT_EQ(p[4].encoder, "mse");
+  EXPECT_EQ(p[7].rmax, 2);
+  EXPECT_EQ(p[7].threshold, 30);
+  // Every axis's value text goes back through its apply unchanged.
+  for (const SweepAxis& ax : sweep_axes()) {
+    SweepConfig c = g[0];
+    ax.apply(c, ax.value(g[0]));
+    EXPECT_EQ(point_key(ml, c), point_key(ml, g[0])) << ax.flag;
+  }
+  for (const auto& [flag, value, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"--rmax", "8", "--rmax 8 out of range 0..7"}, {"--cue", "maybe", "--cue 'maybe' is not on or off"},
+           {"--smooth", "3", "--smooth 3 is not 0"}, {"--nope", "1", "no axis --nope"}}) {
+    try {
+      sweep_grid({{flag, value}});
+      ADD_FAILURE() << flag << " " << value;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The clocked model and the board run the board's cache only: another
+// organisation or line count is refused by name, not run as Manhattan-384.
+TEST_F(SweepFixture, ClockedModelsRefuseACacheTheyDoNotRun) {
+  SweepConfig c = tiny();
+  c.size = 16;
+  c.clocked = true;
+  c.cache = "lru";
+  try {
+    run(c);
+    ADD_FAILURE() << "lru ran under --clocked";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--clocked runs the board's Manhattan cache only, not --cache lru"),
+              std::string::npos) << e.what();
+  }
+  c.cache = "manhattan";
+  c.lines = 96;
+  c.clocked = false;
+  c.rtl = true;
+  try {
+    run(c);
+    ADD_FAILURE() << "96 lines ran under --rtl";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--rtl runs the board's 384-line cache only, not --lines 96"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepCli, ResumesAndRecordsTheCommandOfEachPoint) {
   const std::string dir = temp_dir("sweep_cli");
   {
@@ -215,6 +298,10 @@ TEST(SweepCli, ResumesAndRecordsTheCommandOfEachPoint) {
                               " -o " + dir + "/bad.jsonl", &log), 0) << value;
     EXPECT_NE(log.find(message), std::string::npos) << value << ": " << log;
   }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.jsonl"));
+  EXPECT_NE(run_command(std::string(RBCVR_CLI) + " sweep --suite " + dir + "/suite.json --clocked --cache manhattan,hash -o " +
+                            dir + "/bad.jsonl", &log), 0);
+  EXPECT_NE(log.find("not --cache hash"), std::string::npos) << log;
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad.jsonl"));
   // --rtl: the Verilog board (registered by the CLI) gives a third time, near
   // the clocked model of the board (docs/rtl.md measures it at +5 to +10 %

@@ -14,6 +14,7 @@
 #include "host_sw/formats/nifti_io.hpp"
 #include "host_sw/preprocess/preprocess.hpp"
 #include "host_sw/formats/rbc_format.hpp"
+#include "host_sw/study/plan.hpp"
 
 namespace rbcvr::cli {
 
@@ -87,6 +88,10 @@ int run_encode(const EncodeArgs& a) {
 
   EncodeOptions eo;
   eo.encoder = parse_encoder(a.encoder);  // a bad name fails before the long work
+  // The frame render makes of this image in surface mode thresholds at eo.threshold.
+  if (a.shaded.empty())
+    if (const std::string w = ambient_floor_warning(a.shading.ambient, eo.threshold); !w.empty())
+      std::fprintf(stderr, "rbcvr: warning: encode: %s\n", w.c_str());
   ShadedScene scene;
   Preprocessed pre;
   NiftiGeometry geometry;  // the source's, so exported volumes overlay it

@@ -20,6 +20,8 @@
 #include "host_sw/scale/split_backend.hpp"
 #include "host_sw/scale/world.hpp"
 #include "host_sw/formats/vector_files.hpp"
+#include "host_sw/study/clip.hpp"
+#include "host_sw/study/plan.hpp"
 
 namespace rbcvr::cli {
 namespace {
@@ -33,7 +35,7 @@ struct RenderArgs {
   std::string encoder = "btc";
   BackendArgs backend;
   double fov = NAN, step = 0.95, jitter = 0;
-  std::string order = "blocks";
+  std::string order = "blocks", clip = "off";
   bool compare_ref = false;
   uint64_t max_voxels = InputLimits::kDefaultMaxVoxels;
   CLI::Option* fov_option = nullptr;  // given or not: NaN is refused, not taken as "unset"
@@ -148,7 +150,16 @@ int run_render(const RenderArgs& a) {
     throw Error(a.source + " is already encoded: --labels, --materials, --resample, --lights, --ambient, --smooth "
                 "and --encoder make one from a NIfTI source (the material properties P[0..3] are --properties)");
   const LoadedScene scene = load_scene(a.source, so);
-  const RenderRequest req = make_request(a, scene.image);
+  RenderRequest req = make_request(a, scene.image);
+  if (req.controls.threshold > 0 && scene.preprocessed)
+    if (const std::string w = ambient_floor_warning(a.shading.ambient, req.controls.threshold); !w.empty())
+      std::fprintf(stderr, "rbcvr: warning: render: %s\n", w.c_str());
+  if (a.clip == "on") {
+    // Rays clipped to the bounding box of the non-empty voxels: the same frame, fewer raypoints.
+    if (!scene.preprocessed) throw Error("--clip on: " + a.source + " is an .rbc; the data's box needs the uncompressed scene");
+    const DataBox box = data_box(scene.preprocessed->scene.intensity);
+    req.before_run = [box](FrameRays& fr) { fr.rays = clip_rays(fr.rays, box); };
+  }
   BackendOptions bo = a.backend.options;
   bo.threads = a.threads;
   // Under mpirun the frame's screen blocks are split over the ranks and
@@ -212,6 +223,9 @@ const Registration reg(
       sub.add_option("--step", a->step, "raypoint distance in grid units")->capture_default_str();
       sub.add_option("--block", a->block, "square screen block edge, in rays")->capture_default_str();
       sub.add_option("--order", a->order, "ray issue order: blocks (square screen blocks of --block) or hilbert")
+          ->capture_default_str();
+      sub.add_option("--clip", a->clip, "rays clipped to the bounding box of the non-empty data: on or off")
+          ->check(CLI::IsMember({"on", "off"}))
           ->capture_default_str();
       sub.add_option("--jitter", a->jitter, "per-pixel dither of the sample grid's phase, 0..1 of a step")
           ->capture_default_str();

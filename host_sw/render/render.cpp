@@ -90,6 +90,7 @@ void render(const RbcImage& image, const RenderRequest& req, VuBackend& backend,
   f.threshold = req.controls.threshold;
   f.landing_run = req.controls.landing_run;
   std::copy(req.controls.materials, req.controls.materials + kMaterials, f.materials);
+  if (req.before_run) req.before_run(out.rays);
   const auto t1 = clock::now();
   out.run = backend.run(FrameSetup{&image, weight_table().data(), f}, out.rays.rays, out.results);
   if (out.results.size() != out.rays.rays.size())

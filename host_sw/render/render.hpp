@@ -3,6 +3,7 @@
 // compose.hpp turns frames into a screen. The CLI, tests, sweeps and the ref
 // renderer's comparisons all go through render().
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct RenderRequest {
   Camera camera;
   RaySettings rays;
   FrameControls controls;
+  // Runs after the rays are set up, before the VU: the host may drop or
+  // shorten rays there (clipping them to the data, host_sw/study/clip.hpp).
+  std::function<void(FrameRays&)> before_run;
 };
 
 struct RenderOutput {

@@ -16,6 +16,7 @@
 #include "host_sw/perf/cache_model.hpp"
 #include "host_sw/perf/table1.hpp"
 #include "host_sw/perf/timing_model.hpp"
+#include "host_sw/preprocess/encoders_variants.hpp"
 #include "host_sw/preprocess/shade.hpp"
 #include "host_sw/preprocess/synthetic.hpp"
 #include "host_sw/ref/metrics.hpp"
@@ -73,37 +74,14 @@ SceneSpec scene_from(const json& j) {
 }
 
 json config_json(const SweepConfig& c) {
-  return {{"encoder", c.encoder}, {"rmax", c.rmax}, {"step", c.step}, {"cue", c.cue}, {"cache", c.cache},
-          {"lines", c.lines}, {"block", c.block}, {"order", c.order}, {"vus", c.vus}, {"size", c.size}, {"landing", c.landing}, {"threshold", c.threshold},
-          {"ref_cue_8bit", c.ref_cue_8bit}, {"offset_bits", c.offset_bits},
-          {"weight_bits", c.weight_bits}, {"ramp", c.ramp}, {"smooth", c.smooth}, {"ambient", c.ambient}, {"clip", c.clip},
-          {"clocked", c.clocked}, {"rtl", c.rtl}, {"truth", c.truth}};
+  json j = json::object();
+  for (const SweepAxis& ax : sweep_axes()) ax.to_json(c, j);
+  return j;
 }
 
 SweepConfig config_from(const json& j) {
   SweepConfig c;
-  c.encoder = j.value("encoder", c.encoder);
-  c.rmax = j.value("rmax", c.rmax);
-  c.step = j.value("step", c.step);
-  c.cue = j.value("cue", c.cue);
-  c.cache = j.value("cache", c.cache);
-  c.lines = j.value("lines", c.lines);
-  c.block = j.value("block", c.block);
-  c.order = j.value("order", c.order);
-  c.vus = j.value("vus", c.vus);
-  c.size = j.value("size", c.size);
-  c.landing = j.value("landing", c.landing);
-  c.threshold = j.value("threshold", c.threshold);
-  c.ref_cue_8bit = j.value("ref_cue_8bit", false);
-  c.offset_bits = j.value("offset_bits", 0);
-  c.weight_bits = j.value("weight_bits", 0);
-  c.ramp = j.value("ramp", -1);
-  c.smooth = j.value("smooth", 0);
-  c.ambient = j.value("ambient", -1);
-  c.clip = j.value("clip", false);
-  c.clocked = j.value("clocked", false);
-  c.rtl = j.value("rtl", false);
-  c.truth = j.value("truth", false);
+  for (const SweepAxis& ax : sweep_axes()) ax.from_json(j, c);
   return c;
 }
 
@@ -115,6 +93,357 @@ FrameControls controls_for(const SceneSpec& s, const SweepConfig& c) {
 }
 
 }  // namespace
+
+namespace {
+
+int to_int(const std::string& flag, const std::string& v) {
+  size_t used = 0;
+  int x = 0;
+  try { x = std::stoi(v, &used); } catch (const std::exception&) { used = 0; }
+  if (used != v.size() || v.empty()) throw Error(flag + " '" + v + "' is not an integer");
+  return x;
+}
+
+double to_double(const std::string& flag, const std::string& v) {
+  size_t used = 0;
+  double x = 0;
+  try { x = std::stod(v, &used); } catch (const std::exception&) { used = 0; }
+  if (used != v.size() || v.empty()) throw Error(flag + " '" + v + "' is not a number");
+  return x;
+}
+
+int in_range(const std::string& flag, const std::string& v, int lo, int hi) {
+  const int x = to_int(flag, v);
+  if (x < lo || x > hi) throw Error(flag + " " + v + " out of range " + std::to_string(lo) + ".." + std::to_string(hi));
+  return x;
+}
+
+bool on_off(const std::string& flag, const std::string& v) {
+  if (v != "on" && v != "off") throw Error(flag + " '" + v + "' is not on or off");
+  return v == "on";
+}
+
+// --ambient is the shading's ambient term as encode and render take it (0..1);
+// a point keeps it in whole percent (its key and the preprocessing variant).
+int ambient_percent(const std::string& v) {
+  const double x = to_double("--ambient", v);
+  const long pct = std::lround(x * 100);
+  if (!(x >= 0 && x <= 1)) throw Error("--ambient " + v + " out of range 0..1");
+  if (std::fabs(x * 100 - double(pct)) > 1e-6) throw Error("--ambient " + v + " is not a whole percent (0.01 steps)");
+  return int(pct);
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// An axis whose config field is `field` (int, double, bool or string) and whose
+// JSON field is `json_key`: the JSON side is the same for all of them.
+template <typename T>
+SweepAxis field_axis(std::string flag, std::string json_key, T SweepConfig::*field, std::string help,
+                     std::string default_value, int key_rank, int command_rank) {
+  SweepAxis a;
+  a.flag = std::move(flag);
+  a.help = std::move(help);
+  a.default_value = std::move(default_value);
+  a.key_rank = key_rank;
+  a.command_rank = command_rank;
+  a.to_json = [json_key, field](const SweepConfig& c, json& j) { j[json_key] = c.*field; };
+  a.from_json = [json_key, field](const json& j, SweepConfig& c) {
+    if (j.contains(json_key)) c.*field = j.at(json_key).get<T>();
+  };
+  return a;
+}
+
+std::string ambient_text(int pct) { return pct < 0 ? "default" : fmt(pct / 100.0); }
+std::string landing_text(int l) { return l == kLandingScaled ? "scaled" : l < 0 ? "mode" : std::to_string(l); }
+
+std::vector<SweepAxis> make_axes() {
+  using C = SweepConfig;
+  const std::string n = std::to_string(kCacheLines);
+  std::vector<SweepAxis> t;
+  // Spelled always, in keys and commands (the first axes of the sweep).
+  const auto always = [](std::string token, std::function<std::string(const C&)> value) {
+    return [token, value](const C& c) { return token + value(c); };
+  };
+  const auto word = [](std::string flag, std::function<std::string(const C&)> value) {
+    return [flag, value](const C& c) { return " " + flag + " " + value(c); };
+  };
+  // Spelled only off its default: axes added after the first results files.
+  const auto unless = [](std::function<bool(const C&)> dflt, std::function<std::string(const C&)> text) {
+    return [dflt, text](const C& c) { return dflt(c) ? std::string() : text(c); };
+  };
+
+  {
+    SweepAxis a = field_axis("--encoder", "encoder", &C::encoder, "", "btc", 1, 1);
+    a.help = "encoders, comma-separated: btc (the paper's), mse, threshold, interp, interp-search";
+    a.apply = [](C& c, const std::string& v) {
+      parse_encoder(v);
+      c.encoder = v;
+    };
+    a.value = [](const C& c) { return c.encoder; };
+    a.key = always("|", a.value);
+    a.command = word("--encoder", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--rmax", "rmax", &C::rmax, "skip radii 0..7, comma-separated",
+                             std::to_string(kDefaultRmax), 2, 2);
+    a.apply = [](C& c, const std::string& v) {
+      c.rmax = to_int("--rmax", v);
+      if (c.rmax < 0 || c.rmax > kMaxRmax) throw Error("--rmax " + v + " out of range 0..7");
+    };
+    a.value = [](const C& c) { return std::to_string(c.rmax); };
+    a.key = always("|r", a.value);
+    a.command = word("--rmax", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--step", "step", &C::step, "ray steps, comma-separated", "0.95", 3, 3);
+    a.apply = [](C& c, const std::string& v) { c.step = to_double("--step", v); };
+    a.value = [](const C& c) { return fmt(c.step); };
+    a.key = always("|s", a.value);
+    a.command = word("--step", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--cue", "cue", &C::cue, "depth cueing: on, off, or on,off", "on", 4, 4);
+    a.apply = [](C& c, const std::string& v) { c.cue = on_off("--cue", v); };
+    a.value = [](const C& c) { return std::string(c.cue ? "on" : "off"); };
+    a.key = [](const C& c) { return "|cue" + std::to_string(int(c.cue)); };
+    a.command = word("--cue", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--cache", "cache", &C::cache,
+                             "cache organisations: none, manhattan, address, lru, hash (direct mapped by XOR-folded "
+                             "block coordinates)",
+                             "manhattan", 5, 5);
+    a.apply = [](C& c, const std::string& v) {
+      parse_cache_kind(v);
+      c.cache = v;
+    };
+    a.value = [](const C& c) { return c.cache; };
+    a.key = always("|", a.value);  // the line count follows without a separator: "|manhattan384"
+    a.command = word("--cache", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--lines", "lines", &C::lines, "cache lines, comma-separated", n, 6, 6);
+    a.apply = [](C& c, const std::string& v) { c.lines = to_int("--lines", v); };
+    a.value = [](const C& c) { return std::to_string(c.lines); };
+    a.key = a.value;
+    a.command = word("--lines", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--block", "block", &C::block, "screen block edges, comma-separated", "8", 7, 7);
+    a.apply = [](C& c, const std::string& v) { c.block = to_int("--block", v); };
+    a.value = [](const C& c) { return std::to_string(c.block); };
+    a.key = always("|b", a.value);
+    a.command = word("--block", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--order", "order", &C::order,
+                             "ray issue orders: blocks (square screen blocks), hilbert, comma-separated", "blocks", 22,
+                             10);
+    a.apply = [](C& c, const std::string& v) {
+      parse_ray_order(v);
+      c.order = v;
+    };
+    a.value = [](const C& c) { return c.order; };
+    const auto dflt = [](const C& c) { return c.order == "blocks"; };
+    a.key = unless(dflt, always("|", a.value));
+    a.command = unless(dflt, word("--order", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--vus", "vus", &C::vus, "Visualization Units: 1, 2 or 1,2", "1", 8, 8);
+    a.apply = [](C& c, const std::string& v) { c.vus = to_int("--vus", v); };
+    a.value = [](const C& c) { return std::to_string(c.vus); };
+    a.key = always("|v", a.value);
+    a.command = word("--vus", a.value);
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--offset-bits", "offset_bits", &C::offset_bits,
+                             "study-only PROM model: ref snaps offsets to b bits (0 = exact; golden stays 4), e.g. 3,4,5",
+                             "0", 13, 14);
+    a.apply = [](C& c, const std::string& v) { c.offset_bits = in_range("--offset-bits", v, 0, 8); };
+    a.value = [](const C& c) { return std::to_string(c.offset_bits); };
+    const auto dflt = [](const C& c) { return c.offset_bits == 0; };
+    a.key = unless(dflt, always("|ob", a.value));
+    a.command = unless(dflt, word("--offset-bits", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--weight-bits", "weight_bits", &C::weight_bits,
+                             "study-only PROM model: ref rounds compound weights to w bits (0 = exact; golden stays 8)",
+                             "0", 14, 15);
+    a.apply = [](C& c, const std::string& v) { c.weight_bits = in_range("--weight-bits", v, 0, 16); };
+    a.value = [](const C& c) { return std::to_string(c.weight_bits); };
+    const auto dflt = [](const C& c) { return c.weight_bits == 0; };
+    a.key = unless(dflt, always("|wb", a.value));
+    a.command = unless(dflt, word("--weight-bits", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--ramp", "ramp", &C::ramp, "opacity ramp width of every material, or 'scene' (its spec)",
+                             "scene", 15, 16);
+    a.apply = [](C& c, const std::string& v) { c.ramp = v == "scene" ? -1 : in_range("--ramp", v, 0, 255); };
+    a.value = [](const C& c) { return c.ramp < 0 ? std::string("scene") : std::to_string(c.ramp); };
+    const auto dflt = [](const C& c) { return c.ramp < 0; };
+    a.key = unless(dflt, always("|ramp", a.value));
+    a.command = unless(dflt, word("--ramp", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--smooth", "smooth", &C::smooth,
+                             "binomial smoothing order before the gradient (0 = default 6; even 2..14)", "0", 16, 17);
+    a.apply = [](C& c, const std::string& v) {
+      c.smooth = in_range("--smooth", v, 0, 14);
+      if (c.smooth != 0 && (c.smooth < 2 || c.smooth % 2))
+        throw Error("--smooth " + v + " is not 0 (the default) or even in 2..14");
+    };
+    a.value = [](const C& c) { return std::to_string(c.smooth); };
+    const auto dflt = [](const C& c) { return c.smooth == 0; };
+    a.key = unless(dflt, always("|sm", a.value));
+    a.command = unless(dflt, word("--smooth", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--ambient", "ambient", &C::ambient,
+                             "ambient terms of the shading, 0..1 as encode and render take them (e.g. 0.2), or "
+                             "'default' (0.15)",
+                             "default", 17, 18);
+    a.apply = [](C& c, const std::string& v) { c.ambient = v == "default" ? -1 : ambient_percent(v); };
+    a.value = [](const C& c) { return ambient_text(c.ambient); };
+    const auto dflt = [](const C& c) { return c.ambient < 0; };
+    a.key = unless(dflt, [](const C& c) { return "|ka" + std::to_string(c.ambient); });
+    a.command = unless(dflt, word("--ambient", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--clip", "clip", &C::clip,
+                             "rays clipped to the bounding box of non-empty data: on, off, or off,on", "off", 18, 19);
+    a.apply = [](C& c, const std::string& v) { c.clip = on_off("--clip", v); };
+    a.value = [](const C& c) { return std::string(c.clip ? "on" : "off"); };
+    const auto dflt = [](const C& c) { return !c.clip; };
+    a.key = unless(dflt, [](const C&) { return std::string("|clip"); });
+    a.command = unless(dflt, [](const C&) { return std::string(" --clip on"); });
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--landing-run", "landing", &C::landing,
+                             "landing runs L: 'mode' (its default), 0..4095, or 'scaled' (L = round(3.8 / step): the "
+                             "paper's 4 raypoints at step 0.95 kept as a depth), comma-separated",
+                             "mode", 10, 11);
+    a.aliases = ",--landing";
+    a.apply = [](C& c, const std::string& v) {
+      c.landing = v == "mode" ? -1 : v == "scaled" ? kLandingScaled : in_range("--landing-run", v, 0, 4095);
+    };
+    a.value = [](const C& c) { return landing_text(c.landing); };
+    a.key = [](const C& c) { return "|L" + std::to_string(c.landing); };
+    a.command = unless([](const C& c) { return c.landing < 0 && c.landing != kLandingScaled; },
+                       word("--landing-run", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--threshold", "threshold", &C::threshold,
+                             "thresholds T: 'mode' (its default) or 0..255, comma-separated", "mode", 12, 12);
+    a.apply = [](C& c, const std::string& v) { c.threshold = v == "mode" ? -1 : in_range("--threshold", v, 0, 255); };
+    a.value = [](const C& c) { return c.threshold < 0 ? std::string("mode") : std::to_string(c.threshold); };
+    const auto dflt = [](const C& c) { return c.threshold < 0; };
+    a.key = unless(dflt, always("|T", a.value));
+    a.command = unless(dflt, word("--threshold", a.value));
+    t.push_back(a);
+  }
+  {
+    SweepAxis a = field_axis("--size", "size", &C::size, "rays per side", "128", 9, 9);
+    a.kind = SweepAxis::kSingle;
+    a.apply = [](C& c, const std::string& v) { c.size = in_range("--size", v, 8, 1024); };
+    a.value = [](const C& c) { return std::to_string(c.size); };
+    a.key = always("|n", a.value);
+    a.command = word("--size", a.value);
+    t.push_back(a);
+  }
+  // Switches: "1" on, "0" off.
+  const auto switch_axis = [&](std::string flag, std::string json_key, bool C::*field, std::string help,
+                               std::string token, int key_rank, int command_rank, bool key_always) {
+    SweepAxis a = field_axis(flag, json_key, field, std::move(help), "0", key_rank, command_rank);
+    a.kind = SweepAxis::kSwitch;
+    a.apply = [flag, field](C& c, const std::string& v) {
+      if (v != "0" && v != "1") throw Error(flag + " '" + v + "' is not 0 or 1");
+      c.*field = v == "1";
+    };
+    a.value = [field](const C& c) { return std::string(c.*field ? "1" : "0"); };
+    if (key_always)
+      a.key = [token, field](const C& c) { return token + std::to_string(int(c.*field)); };
+    else
+      a.key = [token, field](const C& c) { return c.*field ? token : std::string(); };
+    a.command = [flag, field](const C& c) { return c.*field ? " " + flag : std::string(); };
+    t.push_back(a);
+  };
+  switch_axis("--ref-cue-8bit", "ref_cue_8bit", &C::ref_cue_8bit,
+              "error budget: ref quantises the depth cue as golden does", "|q", 11, 13, true);
+  switch_axis("--clocked", "clocked", &C::clocked,
+              "also run the clocked system model (hls-system) for a second modeled time", "|clocked", 19, 20, false);
+  switch_axis("--rtl", "rtl", &C::rtl,
+              "also run the Verilog card on its simulated PCI bus (rtl, 450 ns fills, rays and results on the bus) "
+              "for a third modeled time",
+              "|rtl", 20, 21, false);
+  switch_axis("--truth", "truth", &C::truth, "also measure golden and ref against the scene's analytic truth",
+              "|truth", 21, 22, false);
+  return t;
+}
+
+}  // namespace
+
+const std::vector<SweepAxis>& sweep_axes() {
+  static const std::vector<SweepAxis> axes = make_axes();
+  return axes;
+}
+
+const SweepAxis& sweep_axis(const std::string& flag) {
+  for (const SweepAxis& a : sweep_axes())
+    if (a.flag == flag) return a;
+  throw Error("sweep: no axis " + flag);
+}
+
+std::vector<SweepConfig> sweep_grid(const std::map<std::string, std::string>& values) {
+  const std::vector<SweepAxis>& axes = sweep_axes();
+  for (const auto& [flag, v] : values) sweep_axis(flag);  // a misspelt axis is an error, not a default
+  // Each axis's values, parsed once: every value is checked before any point exists.
+  std::vector<std::vector<std::string>> lists;
+  for (const SweepAxis& a : axes) {
+    const auto it = values.find(a.flag);
+    const std::string text = it == values.end() ? a.default_value : it->second;
+    std::vector<std::string> l = a.kind == SweepAxis::kList ? split_list(text) : std::vector<std::string>{text};
+    SweepConfig probe;
+    for (const std::string& v : l) a.apply(probe, v);
+    lists.push_back(std::move(l));
+  }
+  std::vector<SweepConfig> out;
+  for (const auto& l : lists)
+    if (l.empty()) return out;
+  // The product, the first axis outermost.
+  std::vector<size_t> at(axes.size(), 0);
+  for (;;) {
+    SweepConfig c;
+    for (size_t i = 0; i < axes.size(); ++i) axes[i].apply(c, lists[i][at[i]]);
+    out.push_back(c);
+    size_t i = axes.size();
+    while (i > 0 && ++at[i - 1] == lists[i - 1].size()) at[--i] = 0;
+    if (i == 0) break;
+  }
+  return out;
+}
 
 int landing_for(const SweepConfig& c) {
   if (c.landing != kLandingScaled) return c.landing;
@@ -187,47 +516,27 @@ Camera suite_camera(const std::string& view, int nx, int ny, int nz) {
   throw Error("unknown view '" + view + "' (far, magnified, walk, grazing, side, corner, face, edge, axis)");
 }
 
+namespace {
+std::vector<const SweepAxis*> axes_by(int SweepAxis::*rank) {
+  std::vector<const SweepAxis*> out;
+  for (const SweepAxis& ax : sweep_axes()) out.push_back(&ax);
+  std::stable_sort(out.begin(), out.end(), [rank](const SweepAxis* x, const SweepAxis* y) { return x->*rank < y->*rank; });
+  return out;
+}
+}  // namespace
+
 std::string point_key(const SceneSpec& s, const SweepConfig& c) {
-  std::ostringstream k;
-  k << s.name << "|" << c.encoder << "|r" << c.rmax << "|s" << fmt(c.step) << "|cue" << c.cue << "|" << c.cache << c.lines
-    << "|b" << c.block << "|v" << c.vus << "|n" << c.size << "|L" << c.landing << "|q" << c.ref_cue_8bit;
-  // Axes added later are spelled only when not at their default, so older
-  // results files keep their keys.
-  if (c.threshold >= 0) k << "|T" << c.threshold;
-  if (c.offset_bits) k << "|ob" << c.offset_bits;
-  if (c.weight_bits) k << "|wb" << c.weight_bits;
-  if (c.ramp >= 0) k << "|ramp" << c.ramp;
-  if (c.smooth) k << "|sm" << c.smooth;
-  if (c.ambient >= 0) k << "|ka" << c.ambient;
-  if (c.clip) k << "|clip";
-  if (c.clocked) k << "|clocked";
-  if (c.rtl) k << "|rtl";
-  if (c.truth) k << "|truth";
-  if (c.order != "blocks") k << "|" << c.order;
-  return k.str();
+  static const std::vector<const SweepAxis*> order = axes_by(&SweepAxis::key_rank);
+  std::string k = s.name;
+  for (const SweepAxis* ax : order) k += ax->key(c);
+  return k;
 }
 
 std::string point_command(const std::string& suite_path, const SceneSpec& s, const SweepConfig& c) {
-  std::ostringstream k;
-  k << "rbcvr sweep --suite " << suite_path << " --scenes " << s.name << " --encoder " << c.encoder << " --rmax "
-    << c.rmax << " --step " << fmt(c.step) << " --cue " << (c.cue ? "on" : "off") << " --cache " << c.cache
-    << " --lines " << c.lines << " --block " << c.block << " --vus " << c.vus << " --size " << c.size;
-  if (c.order != "blocks") k << " --order " << c.order;
-  if (c.landing == kLandingScaled) k << " --landing-run scaled";
-  else if (c.landing >= 0) k << " --landing-run " << c.landing;
-  if (c.threshold >= 0) k << " --threshold " << c.threshold;
-  if (c.ref_cue_8bit) k << " --ref-cue-8bit";
-  if (c.offset_bits) k << " --offset-bits " << c.offset_bits;
-  if (c.weight_bits) k << " --weight-bits " << c.weight_bits;
-  if (c.ramp >= 0) k << " --ramp " << c.ramp;
-  if (c.smooth) k << " --smooth " << c.smooth;
-  if (c.ambient >= 0) k << " --ambient " << fmt(c.ambient / 100.0);
-  if (c.clip) k << " --clip on";
-  if (c.clocked) k << " --clocked";
-  if (c.rtl) k << " --rtl";
-  if (c.truth) k << " --truth";
-  k << " -o point.jsonl";
-  return k.str();
+  static const std::vector<const SweepAxis*> order = axes_by(&SweepAxis::command_rank);
+  std::string k = "rbcvr sweep --suite " + suite_path + " --scenes " + s.name;
+  for (const SweepAxis* ax : order) k += ax->command(c);
+  return k + " -o point.jsonl";
 }
 
 PreparedScene::PreparedScene(const SceneSpec& spec, int threads) : spec_(spec), threads_(threads) {}
@@ -308,7 +617,18 @@ double image_psnr(const Image8& a, const Image8& b) {
 
 }  // namespace
 
+void check_models(const SweepConfig& c) {
+  if (!c.clocked && !c.rtl) return;
+  const std::string model = c.rtl ? "--rtl" : "--clocked";
+  if (c.cache != "manhattan")
+    throw Error("sweep: " + model + " runs the board's Manhattan cache only, not --cache " + c.cache);
+  if (c.lines != kCacheLines)
+    throw Error("sweep: " + model + " runs the board's " + std::to_string(kCacheLines) + "-line cache only, not --lines " +
+                std::to_string(c.lines));
+}
+
 PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& backend, int threads) {
+  check_models(c);
   if (c.vus < 1 || c.vus > 2) throw Error("sweep: vus " + std::to_string(c.vus) + " must be 1 or 2");
   if (c.offset_bits < 0 || c.offset_bits > 8)
     throw Error("sweep: offset bits " + std::to_string(c.offset_bits) + " outside 0..8");
@@ -326,32 +646,29 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
   r.ny = img.ny;
   r.nz = img.nz;
   const Camera camera = suite_camera(r.scene.view, img.nx, img.ny, img.nz);
-  RaySettings rs;
-  rs.width = rs.height = c.size;
-  rs.step = c.step;
-  rs.block = c.block;
-  rs.order = parse_ray_order(c.order);
-  rs.threads = threads;
-  if (!c.cue) rs.cue_near = rs.cue_far = 1.0;
-  // render()'s steps, with the host's optional clipping between ray setup and the VU.
-  RenderOutput out;
-  setup_rays(camera, img.nx, img.ny, img.nz, rs, out.rays);
-  FrameParams& f = out.rays.frame;
-  f.threshold = controls.threshold;
-  f.landing_run = controls.landing_run;
-  std::copy(controls.materials, controls.materials + kMaterials, f.materials);
-  const std::vector<RayParams> all_rays = out.rays.rays;
-  if (c.clip) {
-    out.rays.rays = clip_rays(all_rays, data_box(shaded.intensity));
-    RayCounters unclipped;
-    for (const RayResult& x : run_rays(img, f, all_rays, backend)) unclipped += x.count;
-    r.raypoints_unclipped = unclipped.visited;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  out.results = run_rays(img, f, out.rays.rays, backend);
-  out.seconds_vu = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const RayResult& x : out.results) out.totals += x.count;
-  frames_from_results(c.size, c.size, out.results, out.frames);
+  RenderRequest req;
+  req.camera = camera;
+  req.rays.width = req.rays.height = c.size;
+  req.rays.step = c.step;
+  req.rays.block = c.block;
+  req.rays.order = parse_ray_order(c.order);
+  req.rays.threads = threads;
+  if (!c.cue) req.rays.cue_near = req.rays.cue_far = 1.0;
+  req.controls = controls;
+  // The host's optional clipping between ray setup and the VU; the rays
+  // before it are kept (the PSNR over the rays, the unclipped count).
+  std::vector<RayParams> all_rays;
+  req.before_run = [&](FrameRays& fr) {
+    all_rays = fr.rays;
+    if (c.clip) {
+      fr.rays = clip_rays(all_rays, data_box(shaded.intensity));
+      RayCounters unclipped;
+      for (const RayResult& x : run_rays(img, fr.frame, all_rays, backend)) unclipped += x.count;
+      r.raypoints_unclipped = unclipped.visited;
+    }
+  };
+  const RenderOutput out = render(img, req, backend);
+  const FrameParams& f = out.rays.frame;
   r.golden_seconds = out.seconds_vu;
   r.rays = out.rays.rays.size();
   r.raypoints = out.totals.visited;

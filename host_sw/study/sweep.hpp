@@ -6,11 +6,14 @@
 // docs/sweep.md describes the fields; `rbcvr sweep` writes one JSON line a point.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "host_sw/formats/image_io.hpp"
 #include "host_sw/preprocess/encoder.hpp"
@@ -84,6 +87,40 @@ struct SweepConfig {
   bool truth = false;    // also measure golden and ref against the scene's analytic truth
 };
 
+// One axis of the sweep: its flag, JSON field and key token, its default, how
+// a value is checked and applied, and how the reproducing command spells it.
+// The grid is the product over the table (sweep_grid); adding an axis is one
+// entry in sweep_axes(). The table's order is the grid's (first = outermost);
+// key_rank / command_rank give where the axis goes in a point's key and
+// command, so that results files written before the table keep their keys
+// and commands.
+struct SweepAxis {
+  std::string flag;            // "--rmax"; `aliases` are other spellings CLI11 takes (",--landing")
+  std::string aliases;
+  std::string help;
+  std::string default_value;   // the value text when the flag is not given
+  enum Kind { kList, kSingle, kSwitch } kind = kList;  // comma list, one value, or a flag without value ("1")
+  int key_rank = 0, command_rank = 0;
+  // Checks one value text and applies it; throws Error naming flag and value.
+  std::function<void(SweepConfig&, const std::string&)> apply;
+  // The value text apply() takes back (the plan moves along an axis by it).
+  std::function<std::string(const SweepConfig&)> value;
+  // The point key's token ("|r3"; "" when the axis is at a default that old keys do not spell).
+  std::function<std::string(const SweepConfig&)> key;
+  // The reproducing command's words (" --rmax 3"; "" when not spelled).
+  std::function<std::string(const SweepConfig&)> command;
+  // The record's "config" field(s).
+  std::function<void(const SweepConfig&, nlohmann::json&)> to_json;
+  std::function<void(const nlohmann::json&, SweepConfig&)> from_json;
+};
+const std::vector<SweepAxis>& sweep_axes();
+const SweepAxis& sweep_axis(const std::string& flag);  // throws naming the flag
+
+// The grid in a fixed order: `values` maps an axis flag to its value text
+// (a comma list for kList axes); absent flags take their default. Every value
+// is checked before any point is made.
+std::vector<SweepConfig> sweep_grid(const std::map<std::string, std::string>& values);
+
 // One frame of a clocked model of the card, beside golden.
 struct ModelRun {
   double ns = 0, hit_ratio = 0;
@@ -148,6 +185,12 @@ class PreparedScene {
   std::map<std::string, Variant> variants_;
   std::map<std::string, ShadedScene> truths_;
 };
+
+// The clocked system model and the co-simulated board run the board's cache
+// only (Manhattan, kCacheLines lines): a point asking them for another throws
+// naming the option and its value. run_point() checks it; a sweep checks its
+// grid before any work.
+void check_models(const SweepConfig& c);
 
 // Renders the point on `backend` (golden, or any registered back end), the
 // float ref on the same rays, and the timing model on the frame's trace.

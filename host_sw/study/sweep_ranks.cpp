@@ -1,4 +1,4 @@
-#include "host_sw/cli/sweep_ranks.hpp"
+#include "host_sw/study/sweep_ranks.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -9,7 +9,7 @@
 #include "host_sw/scale/work_queue.hpp"
 #include "host_sw/scale/world.hpp"
 
-namespace rbcvr::cli {
+namespace rbcvr {
 
 int sweep_over_ranks(const std::string& suite_path, const std::string& out_path, const std::vector<SceneSpec>& scenes,
                      const std::vector<SweepConfig>& configs, const std::set<std::string>& done, int threads,
@@ -92,4 +92,4 @@ int sweep_over_ranks(const std::string& suite_path, const std::string& out_path,
   return failed ? 1 : 0;
 }
 
-}  // namespace rbcvr::cli
+}  // namespace rbcvr

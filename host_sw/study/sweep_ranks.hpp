@@ -10,7 +10,7 @@
 
 #include "host_sw/study/sweep.hpp"
 
-namespace rbcvr::cli {
+namespace rbcvr {
 
 // Returns the exit status: 1 when a point failed (each is named, with its
 // rank, the reason and the command that reruns it), else 0. `after_point`
@@ -20,4 +20,4 @@ int sweep_over_ranks(const std::string& suite_path, const std::string& out_path,
                      const std::vector<SweepConfig>& configs, const std::set<std::string>& done, int threads,
                      const std::function<void(const PointResult&)>& after_point = {});
 
-}  // namespace rbcvr::cli
+}  // namespace rbcvr
