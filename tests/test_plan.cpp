@@ -1,5 +1,17 @@
-// rbcvr plan: the cheapest point meeting the target, and none when none does.
+// rbcvr plan: the cheapest point meeting the target (hardware, then time),
+// only what the card runs unless asked, none when none does; the search over
+// the sweep engine and its commands.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "host_sw/common/error.hpp"
+#include "host_sw/common/file_io.hpp"
+#include "host_sw/study/hardware.hpp"
+#include "tests/support.hpp"
 
 #include "host_sw/render/render.hpp"
 #include "host_sw/study/clip.hpp"
@@ -133,6 +145,243 @@ TEST(Plan, ClippedRaysWinWhenCheaperAndThePlanSaysWhatTheySaved) {
   const std::string why = describe_plan(p, "a", 38);
   EXPECT_NE(why.find("600 of 1000 raypoints (40.0% saved)"), std::string::npos) << why;
   EXPECT_EQ(make_plan(pts, "a", 38, PlanFilter{"", "off"}).chosen->point.key, "plain");
+}
+
+std::map<std::string, DeviceArea> board_area() { return read_area(std::string(RBCVR_SOURCE_DIR) + "/docs/area_baseline.json"); }
+
+// A hand-built grid whose answer is known: the board's CLBs decide first
+// (one VU, the smaller cache), then time; 768 lines do not fit the XC4013.
+TEST(Plan, HandBuiltGridCheapestHardwareThenTime) {
+  std::vector<PointResult> pts;
+  int n = 0;
+  for (int vus : {1, 2})
+    for (int lines : {96, 384, 768})
+      for (double psnr : {36.0, 41.0}) {
+        const std::string key = std::string("p") + char('a' + n++);
+        PointResult r = point("a", key, psnr, 4e6 / vus / (lines / 96.0) + (psnr > 40 ? 1e6 : 0));
+        r.config.vus = vus;
+        r.config.lines = lines;
+        pts.push_back(r);
+      }
+  PlanFilter f;
+  f.area = board_area();
+  Plan p = make_plan(pts, "a", 40, f);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->point.config.vus, 1);
+  EXPECT_EQ(p.chosen->point.config.lines, 96);
+  EXPECT_EQ(p.chosen->point.psnr, 41.0);
+  // pci 364 + cache 460 - 288 lines x 22/32 + vu0 457
+  EXPECT_EQ(p.chosen->hw.clbs, 364 + 460 - 198 + 457);
+  EXPECT_EQ(p.chosen->hw.prom_bits, uint64_t(1) << 23);
+  EXPECT_EQ(p.chosen->hw.sram_bits, uint64_t(96) * 4 * 32);
+  // Least time instead: two VUs and the largest cache that fits (384: 768 lines overflow the cache device's part).
+  f.minimise = Objective::kTime;
+  p = make_plan(pts, "a", 40, f);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->point.config.vus, 2);
+  EXPECT_EQ(p.chosen->point.config.lines, 384);
+  EXPECT_FALSE(hardware_of(pts.back().config, f.area).fits);
+  // A time limit only the faster hardware meets.
+  f.minimise = Objective::kClbs;
+  f.max_ns = 1.9e6;
+  p = make_plan(pts, "a", 40, f);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_LE(p.chosen->ns, 1.9e6);
+  EXPECT_EQ(p.chosen->point.config.lines, 384);
+  EXPECT_EQ(p.chosen->point.config.vus, 2);
+  // The front: no point on it is beaten on PSNR, time and CLBs at once.
+  for (const Candidate& c : p.front)
+    for (const Candidate& d : p.front)
+      EXPECT_FALSE(d.point.psnr >= c.point.psnr && d.ns <= c.ns && d.hw.clbs <= c.hw.clbs &&
+                   (d.point.psnr > c.point.psnr || d.ns < c.ns || d.hw.clbs < c.hw.clbs));
+}
+
+TEST(Plan, StudyOnlyPointIsNeverChosenWithoutStudy) {
+  std::vector<PointResult> pts = {point("a", "card", 40, 2e6), point("a", "prom3", 40, 2e6)};
+  pts[1].config.offset_bits = 3;  // a PROM 8x smaller, modelled on the ref side only
+  Plan p = make_plan(pts, "a", 38);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->point.key, "card");
+  EXPECT_EQ(p.excluded_study, 1u);
+  EXPECT_NE(describe_plan(p, "a", 38).find("1 study-only points left out"), std::string::npos);
+  PlanFilter f;
+  f.study = true;
+  f.area = board_area();
+  p = make_plan(pts, "a", 38, f);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->point.key, "prom3");  // the same CLBs and time, fewer PROM bits
+  const std::string text = describe_plan(p, "a", 38);
+  EXPECT_NE(text.find("chosen: [study-only]"), std::string::npos) << text;
+}
+
+TEST(Plan, AnotherPictureIsNeverChosenWithoutAllow) {
+  std::vector<PointResult> pts = {point("a", "same", 38.5, 3e6), point("a", "smoother", 41, 2e6),
+                                  point("a", "smaller", 45, 1e6)};
+  pts[1].config.smooth = 10;
+  pts[1].config.ambient = 20;
+  pts[2].config.size = 64;
+  Plan p = make_plan(pts, "a", 38);
+  ASSERT_TRUE(p.chosen);
+  EXPECT_EQ(p.chosen->point.key, "same");
+  EXPECT_EQ(p.excluded_picture, 2u);
+  PlanFilter f;
+  f.allow = {"smooth"};  // ambient changes too: still not allowed
+  EXPECT_EQ(make_plan(pts, "a", 38, f).chosen->point.key, "same");
+  f.allow = {"smooth", "ambient"};
+  p = make_plan(pts, "a", 38, f);
+  EXPECT_EQ(p.chosen->point.key, "smoother");
+  const std::string text = describe_plan(p, "a", 38);
+  EXPECT_NE(text.find("another picture (allowed): smooth 10 (default 6)"), std::string::npos) << text;
+  EXPECT_NE(text.find("another picture (allowed): ambient 0.2 (default 0.15)"), std::string::npos) << text;
+  f.allow.insert("size");
+  EXPECT_EQ(make_plan(pts, "a", 38, f).chosen->point.key, "smaller");
+}
+
+TEST(Plan, NoPointMeetsTheTargetNamesTheNearestAndTheCause) {
+  std::vector<PointResult> pts = {point("a", "x", 30, 1e6), point("a", "y", 33, 2e6)};
+  pts[1].config.step = 0.5;  // L 4 x 0.5 = 2 voxels of depth
+  const Plan p = make_plan(pts, "a", 35);
+  ASSERT_FALSE(p.chosen);
+  ASSERT_TRUE(p.nearest);
+  EXPECT_EQ(p.nearest->point.key, "y");
+  const std::string text = describe_plan(p, "a", 35);
+  EXPECT_NE(text.find("it misses by 2.00 dB short of 35.00"), std::string::npos) << text;
+  EXPECT_NE(text.find("cause: the threshold T 40 sits on the shading's ambient floor (ambient 0.15 x 255 = 38.2"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("cause: the landing run covers too little depth at that step: L 4 x step 0.5 = 2.00"),
+            std::string::npos) << text;
+  EXPECT_EQ(ambient_floor_warning(0.2, 40), "");
+  EXPECT_EQ(ambient_floor_warning(0.15, 30), "");
+}
+
+SceneSpec tiny_spheres() {
+  SceneSpec s;
+  s.name = "sph";
+  s.source = "synthetic:spheres:24";
+  return s;
+}
+
+// The search against the whole grid over the same axes: it lands on the
+// grid's cheapest point, having run fewer points.
+TEST(PlanSearch, FindsTheCheapestPointOfTheFullGrid) {
+  SearchOptions o;
+  o.filter.size = 16;
+  o.filter.area = board_area();
+  o.filter.max_ns = 0;
+  o.target_psnr = 38;
+  o.axes = {{"--encoder", {"btc", "interp"}, false},
+            {"--rmax", {"0", "1", "2", "3", "4", "5", "6", "7"}, true},
+            {"--lines", {"96", "192", "384", "768"}, true},
+            {"--vus", {"1", "2"}, true}};
+  auto golden = make_backend("golden", BackendOptions{.threads = 1});
+  o.threads = 1;
+  for (const Objective m : {Objective::kClbs, Objective::kTime}) {
+    o.filter.minimise = m;
+    PreparedScene scene(tiny_spheres(), 1);
+    const SearchResult s = search_plan(scene, o, *golden);
+    ASSERT_TRUE(s.plan.chosen);
+    EXPECT_EQ(s.full_grid, 128u);
+    EXPECT_LT(s.ran, s.full_grid);
+    std::vector<PointResult> all;
+    for (const SweepConfig& c : sweep_grid({{"--encoder", "btc,interp"}, {"--rmax", "0,1,2,3,4,5,6,7"},
+                                            {"--lines", "96,192,384,768"}, {"--vus", "1,2"}, {"--size", "16"}}))
+      all.push_back(run_point(scene, c, *golden, 1));
+    const Plan full = make_plan(all, "sph", 38, o.filter);
+    ASSERT_TRUE(full.chosen);
+    EXPECT_EQ(s.plan.chosen->point.key, full.chosen->point.key) << "minimise " << int(m);
+  }
+}
+
+std::string cli() { return RBCVR_CLI; }
+
+double psnr_of(const std::string& log) {
+  std::smatch m;
+  if (!std::regex_search(log, m, std::regex("ref composed +PSNR +([0-9.]+) dB"))) return -1;
+  return std::stod(m[1]);
+}
+
+// `rbcvr plan SOURCE`: the printed commands reproduce the planned PSNR, a
+// second plan over the same points file runs nothing and says the same, an
+// unmeetable target ends with the nearest and exit status 2, and -i alone
+// still chooses among a sweep's points.
+TEST(PlanCli, CommandsReproduceItsPsnrAndASecondPlanResumes) {
+  const std::string dir = test::temp_dir("plan_cli");
+  const std::string area = std::string(RBCVR_SOURCE_DIR) + "/docs/area_baseline.json";
+  const std::string plan = cli() + " plan synthetic:spheres:24 --target-psnr 38 --size 16 --threads 1 --budget " + area +
+                           " --points " + dir + "/points.jsonl -o " + dir + "/plan.json";
+  std::string first, second;
+  ASSERT_EQ(test::run_command(plan, &first), 0) << first;
+  EXPECT_NE(first.find("chosen: encoder"), std::string::npos) << first;
+  EXPECT_NE(first.find("frame times by the transaction-level model"), std::string::npos) << first;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(first, m, std::regex("chosen: .* -> ([0-9.]+) dB")));
+  const double planned = std::stod(m[1]);
+  ASSERT_TRUE(std::regex_search(first, m, std::regex("render: +rbcvr render ([^\n]*) -o plan.png")));
+  std::string render = cli() + " render " + m[1].str() + " -o " + dir + "/plan.png";
+  std::string log;
+  ASSERT_EQ(test::run_command(render, &log), 0) << render << "\n" << log;
+  EXPECT_NEAR(psnr_of(log), planned, 0.01) << log;
+  ASSERT_TRUE(std::regex_search(first, m, std::regex("encode: +rbcvr encode ([^\n]*) -o plan.rbc")));
+  ASSERT_EQ(test::run_command(cli() + " encode " + m[1].str() + " -o " + dir + "/plan.rbc", &log), 0) << log;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/plan.rbc"));
+  // Resuming: nothing run, the same plan.
+  ASSERT_EQ(test::run_command(plan, &second), 0) << second;
+  EXPECT_NE(second.find("search: 0 points run"), std::string::npos) << second;
+  const auto chosen_line = [](const std::string& t) { return t.substr(t.find("chosen:"), t.find('\n', t.find("chosen:")) - t.find("chosen:")); };
+  EXPECT_EQ(chosen_line(first), chosen_line(second));
+  // An unmeetable target: the nearest, by how much, exit status 2.
+  const int rc = test::run_command(cli() + " plan synthetic:spheres:24 --target-psnr 90 --size 16 --threads 1 --budget " +
+                                       area + " --points " + dir + "/points.jsonl", &log);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("no measured configuration meets the target"), std::string::npos) << log;
+  EXPECT_NE(log.find("nearest: "), std::string::npos) << log;
+  EXPECT_NE(log.find("dB short of 90.00"), std::string::npos) << log;
+  // -i alone: the sweep's points, nothing run.
+  {
+    std::ofstream f(dir + "/suite.json");
+    f << R"({"scenes": [{"name": "sph", "source": "synthetic:spheres:24"}]})";
+  }
+  ASSERT_EQ(test::run_command(cli() + " sweep --suite " + dir + "/suite.json --rmax 0,7 --vus 1,2 --size 16 --threads 1 -o " +
+                                  dir + "/sweep.jsonl", &log), 0) << log;
+  ASSERT_EQ(test::run_command(cli() + " plan sph --target-psnr 30 --size 16 --budget " + area + " -i " + dir +
+                                  "/sweep.jsonl --points " + dir + "/none.jsonl", &log), 0) << log;
+  EXPECT_NE(log.find("4 measured points, 4 meet the target"), std::string::npos) << log;
+  EXPECT_NE(log.find("chosen: encoder btc, rmax 7"), std::string::npos) << log;  // one VU, then the fewer raypoints
+  EXPECT_NE(log.find("1 VU"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/none.jsonl"));
+}
+
+// encode and render warn when T sits on the ambient floor, naming both.
+TEST(PlanCli, EncodeAndRenderWarnOfTheAmbientFloor) {
+  const std::string dir = test::temp_dir("plan_floor");
+  std::string log;
+  ASSERT_EQ(test::run_command(cli() + " render synthetic:spheres:16 --size 16 -o " + dir + "/a.png", &log), 0) << log;
+  EXPECT_NE(log.find("warning: render: the threshold T 40 sits on the shading's ambient floor (ambient 0.15 x 255 = 38.2"),
+            std::string::npos) << log;
+  ASSERT_EQ(test::run_command(cli() + " render synthetic:spheres:16 --size 16 --ambient 0.2 -o " + dir + "/b.png", &log), 0);
+  EXPECT_EQ(log.find("ambient floor"), std::string::npos) << log;
+  ASSERT_EQ(test::run_command(cli() + " render synthetic:spheres:16 --size 16 --threshold 30 -o " + dir + "/c.png", &log), 0);
+  EXPECT_EQ(log.find("ambient floor"), std::string::npos) << log;
+  ASSERT_EQ(test::run_command(cli() + " encode synthetic:spheres:16 -o " + dir + "/a.rbc", &log), 0) << log;
+  EXPECT_NE(log.find("warning: encode: the threshold T 40"), std::string::npos) << log;
+  ASSERT_EQ(test::run_command(cli() + " encode synthetic:spheres:16 --ambient 0.3 -o " + dir + "/b.rbc", &log), 0);
+  EXPECT_EQ(log.find("ambient floor"), std::string::npos) << log;
+}
+
+// render --clip on: the frame the plan's clipped point measured, fewer raypoints.
+TEST(PlanCli, RenderClipKeepsTheFrameWithFewerRaypoints) {
+  const std::string dir = test::temp_dir("plan_clip");
+  std::string plain, clipped;
+  const std::string r = cli() + " render synthetic:spheres:24 --size 24 --rmax 0 --upscale 1 --compare-ref";
+  ASSERT_EQ(test::run_command(r + " -o " + dir + "/p.png", &plain), 0) << plain;
+  ASSERT_EQ(test::run_command(r + " --clip on -o " + dir + "/c.png", &clipped), 0) << clipped;
+  EXPECT_EQ(read_file(dir + "/p.png"), read_file(dir + "/c.png"));
+  std::smatch a, b;
+  const std::regex rp("rendered [0-9]+ rays, ([0-9]+) raypoints");
+  ASSERT_TRUE(std::regex_search(plain, a, rp));
+  ASSERT_TRUE(std::regex_search(clipped, b, rp));
+  EXPECT_LT(std::stoul(b[1]), std::stoul(a[1]));
+  EXPECT_NE(test::run_command(cli() + " render synthetic:spheres:16 --clip maybe -o " + dir + "/x.png", &plain), 0);
 }
 
 }  // namespace

@@ -46,10 +46,14 @@ std::set<std::string> parse_allow(const std::string& text) {
 // SCENE is a scene of the suite, or any source render takes from which the
 // float reference can be made (a NIfTI volume or synthetic:NAME[:N]), seen
 // from a named view.
-SceneSpec resolve_scene(const PlanArgs& a) {
+SceneSpec resolve_scene(const PlanArgs& a, bool& in_suite) {
+  in_suite = false;
   if (std::filesystem::exists(a.suite)) {
     for (const SceneSpec& s : load_suite(a.suite))
-      if (s.name == a.scene) return s;
+      if (s.name == a.scene) {
+        in_suite = true;
+        return s;
+      }
   }
   if (is_rbc_path(a.scene))
     throw Error("plan: " + a.scene + " is an .rbc; the plan measures against the float reference, which needs the "
@@ -93,7 +97,8 @@ int run_plan(const PlanArgs& a) {
     return p.chosen ? 0 : 2;
   }
 
-  const SceneSpec spec = resolve_scene(a);
+  bool in_suite = false;
+  const SceneSpec spec = resolve_scene(a, in_suite);
   if (a.points != a.results)
     for (PointResult& r : read_points(a.points)) known.push_back(std::move(r));
   std::ofstream points(a.points, std::ios::app);
@@ -103,7 +108,7 @@ int run_plan(const PlanArgs& a) {
   o.target_psnr = a.target;
   o.clocked = a.clocked;
   o.rtl = a.rtl;
-  o.suite_path = a.suite;
+  o.suite_path = in_suite ? a.suite : "";  // a source's points have no sweep command
   o.known = std::move(known);
   o.threads = a.threads;
   o.on_new_point = [&points](const PointResult& r) {

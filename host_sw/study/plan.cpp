@@ -274,9 +274,11 @@ std::string describe_plan(const Plan& p, const std::string& scene, double target
     s += changes_text(c, p.size);
     for (const std::string& n : p.chosen->hw.notes) s += "  hardware: " + n + "\n";
     s += clip_line(c);
-    s += "  reproduce: " + c.command + "\n";
+    if (!c.command.empty()) s += "  reproduce: " + c.command + "\n";
     if (p.fastest && p.fastest->key != c.key)
-      s += line("  faster but too inaccurate", *p.fastest, p.ranked_by);
+      s += line(p.fastest->psnr >= target_psnr ? "  faster, with more hardware or over the time limit"
+                                               : "  faster but too inaccurate",
+                *p.fastest, p.ranked_by);
     else
       s += "  it is also the fastest point measured: the target costs nothing\n";
   } else {
@@ -378,7 +380,7 @@ std::vector<SearchAxis> search_axes(const SearchOptions& o, const SceneSpec& sce
 
 SearchResult search_plan(PreparedScene& scene, const SearchOptions& o, VuBackend& backend) {
   SearchResult res;
-  res.axes = search_axes(o, scene.spec());
+  res.axes = o.axes.empty() ? search_axes(o, scene.spec()) : o.axes;
   res.full_grid = 1;
   for (const SearchAxis& a : res.axes) res.full_grid *= a.values.size();
   std::map<std::string, const PointResult*> known;
@@ -398,7 +400,7 @@ SearchResult search_plan(PreparedScene& scene, const SearchOptions& o, VuBackend
         it = measured.emplace(key, *k->second).first;
       } else {
         PointResult r = run_point(scene, c, backend, o.threads);
-        r.command = point_command(o.suite_path, scene.spec(), c);
+        if (!o.suite_path.empty()) r.command = point_command(o.suite_path, scene.spec(), c);
         r.golden_image = r.ref_image = Image8{};
         if (o.on_new_point) o.on_new_point(r);
         ++res.ran;

@@ -107,7 +107,8 @@ struct SearchOptions {
   PlanFilter filter;
   double target_psnr = 38;
   bool clocked = false, rtl = false;  // run the clocked system model / the co-simulated board too
-  std::string suite_path;             // for the points' reproducing commands
+  std::string suite_path;             // for the points' sweep commands ("": the scene is not a suite's)
+  std::vector<SearchAxis> axes;       // the axes to search (empty: search_axes())
   std::vector<PointResult> known;     // points already measured (reused by key)
   std::function<void(const PointResult&)> on_new_point;  // append it to the points file
   std::function<void(const std::string&)> progress;      // a line for stderr
