@@ -307,12 +307,15 @@ double psnr_of(const std::string& log) {
 TEST(PlanCli, CommandsReproduceItsPsnrAndASecondPlanResumes) {
   const std::string dir = test::temp_dir("plan_cli");
   const std::string area = std::string(RBCVR_SOURCE_DIR) + "/docs/area_baseline.json";
-  const std::string plan = cli() + " plan synthetic:spheres:24 --target-psnr 38 --size 16 --threads 1 --budget " + area +
+  const std::string plan = cli() + " plan synthetic:spheres:24 --eye 40,-20,30 --fov 35 --target-psnr 38 --size 16 "
+                           "--threads 1 --budget " + area +
                            " --points " + dir + "/points.jsonl -o " + dir + "/plan.json";
   std::string first, second;
   ASSERT_EQ(test::run_command(plan, &first), 0) << first;
   EXPECT_NE(first.find("chosen: encoder"), std::string::npos) << first;
   EXPECT_NE(first.find("frame times by the transaction-level model"), std::string::npos) << first;
+  EXPECT_NE(first.find("--eye 40,-20,30 --target 11.5,11.5,11.5"), std::string::npos) << first;  // the view's target kept
+  EXPECT_NE(first.find("--fov 35 "), std::string::npos) << first;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(first, m, std::regex("chosen: .* -> ([0-9.]+) dB")));
   const double planned = std::stod(m[1]);

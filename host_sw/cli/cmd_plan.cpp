@@ -23,6 +23,7 @@ namespace {
 
 struct PlanArgs {
   std::string scene, results, mode, clip, suite = "tests/data/suite/suite.json", view = "far";
+  std::string eye, target_at, up, fov;  // a source's camera: the view's with these replaced
   std::string budget = "board", allow, points = "plan_points.jsonl", out, minimise = "clbs";
   double target = 38, target_ms = 0, target_fps = 0;
   int size = 128, threads = 0;
@@ -51,6 +52,9 @@ SceneSpec resolve_scene(const PlanArgs& a, bool& in_suite) {
   if (std::filesystem::exists(a.suite)) {
     for (const SceneSpec& s : load_suite(a.suite))
       if (s.name == a.scene) {
+        if (!a.eye.empty() || !a.target_at.empty() || !a.up.empty() || !a.fov.empty())
+          throw Error("plan: --eye, --target, --up and --fov place a source's camera; " + a.scene +
+                      " is a scene of " + a.suite + " with its own view");
         in_suite = true;
         return s;
       }
@@ -64,7 +68,11 @@ SceneSpec resolve_scene(const PlanArgs& a, bool& in_suite) {
   s.source = a.scene;
   s.view = a.view;
   s.mode = s.cls = a.mode.empty() ? "surface" : a.mode;
-  s.name = a.scene + "@" + a.view + (s.mode == "surface" ? "" : "/" + s.mode);
+  for (const auto& [what, v] : {std::pair<const char*, const std::string&>{"eye", a.eye}, {"target", a.target_at},
+                                 {"up", a.up}, {"fov", a.fov}})
+    if (!v.empty()) s.camera += (s.camera.empty() ? "" : ";") + std::string(what) + "=" + v;
+  s.name = a.scene + "@" + a.view + (s.camera.empty() ? "" : "[" + s.camera + "]") +
+           (s.mode == "surface" ? "" : "/" + s.mode);
   suite_camera(s.view, 8, 8, 8);  // a bad view fails before any work
   return s;
 }
@@ -167,6 +175,10 @@ const Registration reg(
       sub.add_option("--suite", a->suite, "scene suite JSON")->capture_default_str();
       sub.add_option("--view", a->view, "named view for a source: far, magnified, walk, grazing, side, corner, ...")
           ->capture_default_str();
+      sub.add_option("--eye", a->eye, "a source's eye position X,Y,Z in voxel coordinates (replaces the view's)");
+      sub.add_option("--target", a->target_at, "a source's point looked at, X,Y,Z");
+      sub.add_option("--up", a->up, "a source's up direction X,Y,Z");
+      sub.add_option("--fov", a->fov, "a source's vertical field of view in degrees");
       sub.add_option("--size", a->size, "rays per side of the picture asked for")
           ->check(CLI::Range(8, 1024))
           ->capture_default_str();

@@ -329,7 +329,7 @@ Reproduction reproduce_commands(const PointResult& r) {
   if (c.ambient >= 0) scene_words += " --ambient " + sweep_axis("--ambient").value(c);
   Reproduction out;
   out.encode = "rbcvr encode " + scene_words + " -o plan.rbc";
-  const Camera cam = suite_camera(s.view, r.nx, r.ny, r.nz);
+  const Camera cam = scene_camera(s, r.nx, r.ny, r.nz);
   out.render = "rbcvr render " + scene_words + " --mode " + s.mode + " --threshold " + std::to_string(T) +
                " --landing-run " + std::to_string(L) + " --size " + std::to_string(c.size) + " --step " +
                sweep_axis("--step").value(c) + " --block " + std::to_string(c.block) + " --order " + c.order +

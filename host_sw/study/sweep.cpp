@@ -53,9 +53,11 @@ double psnr_over_rays(const Image8& a, const Image8& b, const std::vector<RayPar
 }
 
 json scene_json(const SceneSpec& s) {
-  return {{"name", s.name}, {"class", s.cls}, {"source", s.source}, {"labels", s.labels},
-          {"materials", s.materials}, {"view", s.view}, {"mode", s.mode}, {"resample", s.resample},
-          {"truth", s.truth}, {"truth_scale", s.truth_scale}};
+  json j = {{"name", s.name}, {"class", s.cls}, {"source", s.source}, {"labels", s.labels},
+            {"materials", s.materials}, {"view", s.view}, {"mode", s.mode}, {"resample", s.resample},
+            {"truth", s.truth}, {"truth_scale", s.truth_scale}};
+  if (!s.camera.empty()) j["camera"] = s.camera;
+  return j;
 }
 
 SceneSpec scene_from(const json& j) {
@@ -70,6 +72,7 @@ SceneSpec scene_from(const json& j) {
   s.resample = j.value("resample", false);
   s.truth = j.value("truth", "");
   s.truth_scale = j.value("truth_scale", 1);
+  s.camera = j.value("camera", "");
   return s;
 }
 
@@ -516,6 +519,33 @@ Camera suite_camera(const std::string& view, int nx, int ny, int nz) {
   throw Error("unknown view '" + view + "' (far, magnified, walk, grazing, side, corner, face, edge, axis)");
 }
 
+Camera scene_camera(const SceneSpec& s, int nx, int ny, int nz) {
+  Camera cam = suite_camera(s.view, nx, ny, nz);
+  std::stringstream in(s.camera);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    if (item.empty()) continue;
+    const size_t eq = item.find('=');
+    const std::string what = item.substr(0, eq), v = eq == std::string::npos ? "" : item.substr(eq + 1);
+    double x[3];
+    char tail = 0;
+    if (what == "fov") {
+      if (std::sscanf(v.c_str(), "%lf%c", &x[0], &tail) != 1) throw Error("scene " + s.name + ": camera fov '" + v + "' is not a number");
+      cam.fov_deg = x[0];
+      continue;
+    }
+    if (std::sscanf(v.c_str(), "%lf,%lf,%lf%c", &x[0], &x[1], &x[2], &tail) != 3)
+      throw Error("scene " + s.name + ": camera " + what + " '" + v + "' is not X,Y,Z");
+    const glm::dvec3 p{x[0], x[1], x[2]};
+    if (what == "eye") cam.eye = p;
+    else if (what == "target") cam.target = p;
+    else if (what == "up") cam.up = p;
+    else throw Error("scene " + s.name + ": camera '" + what + "' is not eye, target, up or fov");
+  }
+  validate_camera(cam);
+  return cam;
+}
+
 namespace {
 std::vector<const SweepAxis*> axes_by(int SweepAxis::*rank) {
   std::vector<const SweepAxis*> out;
@@ -645,7 +675,7 @@ PointResult run_point(PreparedScene& scene, const SweepConfig& c, VuBackend& bac
   r.nx = img.nx;
   r.ny = img.ny;
   r.nz = img.nz;
-  const Camera camera = suite_camera(r.scene.view, img.nx, img.ny, img.nz);
+  const Camera camera = scene_camera(r.scene, img.nx, img.ny, img.nz);
   RenderRequest req;
   req.camera = camera;
   req.rays.width = req.rays.height = c.size;

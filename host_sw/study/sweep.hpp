@@ -39,6 +39,9 @@ struct SceneSpec {
   // every coarse grid point is a fine one). "" = none. truth.hpp.
   std::string truth;
   int truth_scale = 1;
+  // The view's camera with some of it replaced: "eye=X,Y,Z;target=X,Y,Z;up=X,Y,Z;fov=F",
+  // any subset ("" = the view as it is; written to a record only when set).
+  std::string camera;
 };
 
 // Reads a suite file: {"scenes": [{"name", "class", "source", "labels",
@@ -52,6 +55,8 @@ const SceneSpec& find_scene(const std::vector<SceneSpec>& suite, const std::stri
 // edge (eye on the +y face's centre, on the +y+z edge's midpoint), axis (far,
 // but every ray nearly parallel to y: 2 degree field).
 Camera suite_camera(const std::string& view, int nx, int ny, int nz);
+// The scene's camera: its view, then its `camera` overrides; throws naming a bad one.
+Camera scene_camera(const SceneSpec& s, int nx, int ny, int nz);
 
 // One point of the grid. Every field has a flag of the same name in
 // `rbcvr sweep` (point_command spells them).
