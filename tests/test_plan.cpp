@@ -339,6 +339,11 @@ TEST(PlanCli, CommandsReproduceItsPsnrAndASecondPlanResumes) {
   EXPECT_NE(log.find("no measured configuration meets the target"), std::string::npos) << log;
   EXPECT_NE(log.find("nearest: "), std::string::npos) << log;
   EXPECT_NE(log.find("dB short of 90.00"), std::string::npos) << log;
+  // The ambient floor suspected, then measured: the nearest run again with the floor moved off T.
+  EXPECT_NE(log.find(" --ambient 0.2"), std::string::npos) << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex("cause: (the threshold T 40 sits on the shading's ambient floor|not the "
+                                                "ambient floor).*gives [0-9.]+ dB \\([-+][0-9.]+ dB\\)")))
+      << log;
   // -i alone: the sweep's points, nothing run.
   {
     std::ofstream f(dir + "/suite.json");

@@ -99,7 +99,7 @@ int run_plan(const PlanArgs& a) {
     const Plan p = make_plan(known, a.scene, a.target, f);
     std::fputs(describe_plan(p, a.scene, a.target).c_str(), stdout);
     if (p.chosen) {
-      const Reproduction rep = reproduce_commands(p.chosen->point);
+      const Reproduction rep = reproduce_commands(p.chosen->point, p.ranked_by);
       std::printf("  encode:    %s\n  render:    %s\n", rep.encode.c_str(), rep.render.c_str());
     }
     return p.chosen ? 0 : 2;
@@ -133,7 +133,7 @@ int run_plan(const PlanArgs& a) {
   std::printf("search: %zu points run, %zu reused, of a full grid of %zu over %zu axes; points in %s\n", s.ran,
               s.reused, s.full_grid, s.axes.size(), a.points.c_str());
   if (s.plan.chosen) {
-    const Reproduction rep = reproduce_commands(s.plan.chosen->point);
+    const Reproduction rep = reproduce_commands(s.plan.chosen->point, s.plan.ranked_by);
     std::printf("  encode:    %s\n  render:    %s\n", rep.encode.c_str(), rep.render.c_str());
   }
   if (!a.out.empty()) write_file_atomic(a.out, plan_json(s, spec.name));

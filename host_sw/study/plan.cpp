@@ -304,7 +304,7 @@ std::string num(double v) {
 std::string vec3(const glm::dvec3& v) { return num(v.x) + "," + num(v.y) + "," + num(v.z); }
 }  // namespace
 
-Reproduction reproduce_commands(const PointResult& r) {
+Reproduction reproduce_commands(const PointResult& r, RankModel model) {
   const SceneSpec& s = r.scene;
   const SweepConfig& c = r.config;
   const FrameControls mode = mode_defaults(parse_mode(s.mode));
@@ -335,7 +335,12 @@ Reproduction reproduce_commands(const PointResult& r) {
                sweep_axis("--step").value(c) + " --block " + std::to_string(c.block) + " --order " + c.order +
                (c.cue ? "" : " --depth-cue 1,1") + (c.clip ? " --clip on" : "") + " --eye " + vec3(cam.eye) +
                " --target " + vec3(cam.target) + " --up " + vec3(cam.up) + " --fov " + num(cam.fov_deg) +
-               " --upscale 1 --compare-ref -o plan.png";
+               " --upscale 1 --compare-ref" +
+               (model == RankModel::kTransaction
+                    ? std::string()
+                    : std::string(" --backend ") + (model == RankModel::kRtl ? "rtl" : "hls-system") + " --vus " +
+                          std::to_string(c.vus)) +
+               " -o plan.png";
   return out;
 }
 
@@ -377,6 +382,60 @@ std::vector<SearchAxis> search_axes(const SearchOptions& o, const SceneSpec& sce
   }
   return a;
 }
+
+namespace {
+// The causes a missed target has, measured: the nearest configuration run
+// again with one suspect moved (another picture, so never a candidate), and
+// what that gained. Replaces the suspicions causes_of() reads off the
+// configuration alone.
+template <typename Eval>
+void probe_causes(Plan& p, const Candidate& nearest, Eval& eval) {
+  std::vector<std::string> out;
+  const PointResult& r = nearest.point;
+  const FrameControls mode = mode_defaults(parse_mode(r.scene.mode));
+  const int T = r.config.threshold >= 0 ? r.config.threshold : mode.threshold;
+  const double ambient = r.config.ambient >= 0 ? r.config.ambient / 100.0 : PreprocessOptions{}.ambient;
+  char b[512];
+  if (T > 0 && !ambient_floor_warning(ambient, T).empty()) {
+    // The floor moved clear of T: up by 2 margins' worth of levels, in whole percent.
+    SweepConfig c = r.config;
+    c.ambient = int(std::lround((T + 3.0 * kAmbientFloorMargin) / 255 * 100));
+    const Candidate m = eval(c);
+    const double gain = m.point.psnr - r.psnr;
+    if (gain > 0.5)
+      std::snprintf(b, sizeof b,
+                    "the threshold T %d sits on the shading's ambient floor (ambient %g x 255 = %.1f): measured, the "
+                    "same configuration with --ambient %g (floor %.1f) gives %.2f dB (%+.2f dB); --allow ambient lets "
+                    "the plan choose another shading",
+                    T, ambient, ambient * 255, c.ambient / 100.0, c.ambient / 100.0 * 255, m.point.psnr, gain);
+    else
+      std::snprintf(b, sizeof b,
+                    "not the ambient floor: T %d is within %d levels of it (ambient %g x 255 = %.1f), but moving the "
+                    "floor off T (--ambient %g) gives %.2f dB (%+.2f dB)",
+                    T, kAmbientFloorMargin, ambient, ambient * 255, c.ambient / 100.0, m.point.psnr, gain);
+    out.push_back(b);
+  }
+  const int L = landing_for(r.config) >= 0 ? landing_for(r.config) : mode.landing_run;
+  if (r.scene.mode == "surface" && L < kInfiniteLanding && L * r.config.step < 3.8 - 1e-9) {
+    SweepConfig c = r.config;
+    c.landing = kLandingScaled;
+    const Candidate m = eval(c);
+    std::snprintf(b, sizeof b,
+                  "the landing run covers %.2f voxels of depth (L %d x step %g; the paper's 4 x 0.95 = 3.8): with "
+                  "--landing-run scaled, %.2f dB (%+.2f dB)",
+                  L * r.config.step, L, r.config.step, m.point.psnr, m.point.psnr - r.psnr);
+    out.push_back(b);
+  }
+  if (r.psnr < p.target_psnr && p.best_psnr) {
+    std::snprintf(b, sizeof b, "the most accurate configuration the search measured reaches %.2f dB on the axes searched",
+                  p.best_psnr->psnr);
+    out.push_back(b);
+  }
+  for (const std::string& c : p.causes)
+    if (c.find("ambient floor") == std::string::npos && c.find("landing run") == std::string::npos) out.push_back(c);
+  p.causes = out;
+}
+}  // namespace
 
 SearchResult search_plan(PreparedScene& scene, const SearchOptions& o, VuBackend& backend) {
   SearchResult res;
@@ -456,6 +515,7 @@ SearchResult search_plan(PreparedScene& scene, const SearchOptions& o, VuBackend
   std::vector<PointResult> pts;
   for (const auto& [k, r] : measured) pts.push_back(r);
   res.plan = make_plan(pts, scene.spec().name, o.target_psnr, o.filter);
+  if (!res.plan.chosen && res.plan.nearest) probe_causes(res.plan, *res.plan.nearest, eval);
   say("done:");
   return res;
 }
@@ -467,7 +527,7 @@ std::string plan_json(const SearchResult& s, const std::string& scene) {
     json devices = json::array();
     for (const Hardware::Device& d : c.hw.devices)
       devices.push_back({{"name", d.name}, {"part", d.part}, {"clb", d.clb}, {"io", d.io}});
-    const Reproduction rep = reproduce_commands(c.point);
+    const Reproduction rep = reproduce_commands(c.point, p.ranked_by);
     return json{{"key", c.point.key},       {"psnr", c.point.psnr},        {"ns", c.ns},
                 {"clbs", c.hw.clbs},         {"devices", devices},          {"prom_bits", c.hw.prom_bits},
                 {"sram_bits", c.hw.sram_bits}, {"vus", c.hw.vus},           {"fits", c.hw.fits},

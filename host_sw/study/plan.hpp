@@ -86,7 +86,9 @@ std::string describe_plan(const Plan& p, const std::string& scene, double target
 struct Reproduction {
   std::string encode, render;
 };
-Reproduction reproduce_commands(const PointResult& r);
+// With a clocked model, render runs on it too (--backend hls-system / rtl
+// --vus N) and prints that model's frame time.
+Reproduction reproduce_commands(const PointResult& r, RankModel model = RankModel::kTransaction);
 
 // Whether the surface threshold sits on the shading's ambient floor: a
 // surface lit by the ambient term only is shaded about ambient x 255, and
