@@ -38,7 +38,8 @@ def main(argv):
     rows = math.ceil(len(names) / cols)
     clbs = [c["clbs"] for s in scenes.values() for c in s["front"].values()]
     lo, hi = min(clbs), max(clbs)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.3 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.3 * rows), squeeze=False,
+                             constrained_layout=True)
     for i, name in enumerate(names):
         ax = axes[i // cols][i % cols]
         s = scenes[name]
