@@ -254,6 +254,33 @@ TEST(Plan, NoPointMeetsTheTargetNamesTheNearestAndTheCause) {
   EXPECT_EQ(ambient_floor_warning(0.15, 30), "");
 }
 
+// The area figures: a file of another shape is refused naming the file and the field.
+TEST(Plan, AreaFileErrorsNameTheFileAndTheField) {
+  const std::string dir = test::temp_dir("plan_area");
+  const auto bad = [&](const std::string& text, const std::string& message) {
+    const std::string path = dir + "/a.json";
+    std::ofstream(path) << text;
+    try {
+      read_area(path);
+      ADD_FAILURE() << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  bad("{}", "no \"devices\" object");
+  bad(R"({"devices": {"pci": {"clb": 1, "io": 2}, "cache": {"clb": 1}}})", "device cache");
+  bad(R"({"devices": {"pci": {"clb": 1, "io": 2}, "cache": {"clb": 1, "io": 2}}})", "no device \"vu0\"");
+  bad("not json", "area");
+  const auto a = board_area();
+  EXPECT_EQ(a.at("cache").part, "XC4013");
+  SweepConfig c;
+  EXPECT_EQ(hardware_of(c, a).clbs, a.at("pci").clb + a.at("cache").clb + a.at("vu0").clb);
+  c.vus = 2;
+  EXPECT_EQ(hardware_of(c, a).clbs, a.at("pci").clb + a.at("cache").clb + a.at("vu0").clb + a.at("vu1").clb);
+  EXPECT_EQ(hardware_of(c, a).devices.size(), 4u);
+}
+
 SceneSpec tiny_spheres() {
   SceneSpec s;
   s.name = "sph";

@@ -264,7 +264,8 @@ std::string describe_plan(const Plan& p, const std::string& scene, double target
     s += "  " + std::to_string(p.excluded_study) + " study-only points left out (--study lets the plan choose them)\n";
   if (p.excluded_picture)
     s += "  " + std::to_string(p.excluded_picture) +
-         " points with another picture left out (--allow size,smooth,ambient,threshold,ramp names what may change)\n";
+         " points with another picture left out (--size asks for another size; --allow "
+         "size,smooth,ambient,threshold,ramp names what may change)\n";
   if (p.considered == 0) return s + "no points: run `rbcvr sweep --scenes " + scene + " ...` first\n";
   s += std::string("frame times by ") + rank_model_name(p.ranked_by) + "; cheapest = least " +
        (p.minimise == Objective::kClbs ? "CLBs, then time" : "time, then CLBs") + "\n";
