@@ -70,16 +70,26 @@ std::string ms(double ns) {
 // Sort key: lower is better. Among those meeting the target the objective,
 // then the other cost, then the PROM and SRAM bits, then accuracy; among the
 // others how far they miss.
-using Rank = std::tuple<int, double, double, double, double>;
+// The last key, for exact ties (clipping that saves nothing): the fewer
+// axes away from their defaults.
+using Rank = std::tuple<int, double, double, double, double, int>;
+int changed_axes(const SweepConfig& c) {
+  static const SweepConfig d;
+  int n = 0;
+  for (const SweepAxis& ax : sweep_axes())
+    if (ax.flag != "--size" && ax.value(c) != ax.value(d)) ++n;
+  return n;
+}
 Rank rank_of(const Candidate& c, const Plan& p) {
   const double clbs = c.hw.clbs, bits = double(c.hw.prom_bits + c.hw.sram_bits);
+  const int changed = changed_axes(c.point.config);
   if (c.meets)
-    return p.minimise == Objective::kClbs ? Rank{0, clbs, c.ns, bits, -c.point.psnr}
-                                          : Rank{0, c.ns, clbs, bits, -c.point.psnr};
+    return p.minimise == Objective::kClbs ? Rank{0, clbs, c.ns, bits, -c.point.psnr, changed}
+                                          : Rank{0, c.ns, clbs, bits, -c.point.psnr, changed};
   const double deficit = std::max(0.0, p.target_psnr - c.point.psnr);
   const double over = p.max_ns > 0 ? std::max(0.0, c.ns / p.max_ns - 1) : 0.0;
   return Rank{1, (c.hw.fits ? 0 : 1000) + deficit + 10 * over, p.minimise == Objective::kClbs ? clbs : c.ns,
-              p.minimise == Objective::kClbs ? c.ns : clbs, -c.point.psnr};
+              p.minimise == Objective::kClbs ? c.ns : clbs, -c.point.psnr, changed};
 }
 
 Candidate weigh(const PointResult& r, const Plan& p, const PlanFilter& f) {
