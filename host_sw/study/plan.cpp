@@ -381,7 +381,7 @@ std::vector<SearchAxis> search_axes(const SearchOptions& o, const SceneSpec& sce
   }
   a.push_back({"--order", {"blocks", "hilbert"}, false});
   a.push_back({"--vus", {"1", "2"}, true});
-  a.push_back({"--clip", {"off", "on"}, false});
+  if (o.filter.clip.empty()) a.push_back({"--clip", {"off", "on"}, false});  // --clip on|off fixes it
   const auto allowed = [&](const char* n) { return o.filter.allow.count(n) > 0; };
   if (allowed("smooth")) a.push_back({"--smooth", {"0", "10", "14"}, true});
   if (allowed("ambient")) a.push_back({"--ambient", {"default", "0.2", "0.25"}, true});
@@ -483,6 +483,7 @@ SearchResult search_plan(PreparedScene& scene, const SearchOptions& o, VuBackend
   cur.size = o.filter.size;
   cur.clocked = o.clocked;
   cur.rtl = o.rtl;
+  cur.clip = o.filter.clip == "on";
   Candidate best = eval(cur);
   const auto say = [&](const std::string& what) {
     if (!o.progress) return;
