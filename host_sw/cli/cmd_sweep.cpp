@@ -4,7 +4,6 @@
 // skipped, so an interrupted sweep resumes where it stopped. The library
 // (host_sw/study/sweep.hpp) does the work; this file maps flags to it.
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -15,7 +14,6 @@
 #include "host_sw/cli/options.hpp"
 #include "host_sw/study/sweep_ranks.hpp"
 #include "host_sw/common/error.hpp"
-#include "host_sw/perf/cache_model.hpp"
 #include "host_sw/scale/world.hpp"
 #include "host_sw/study/sweep.hpp"
 
