@@ -379,11 +379,16 @@ TEST(PlanCli, CommandsReproduceItsPsnrAndASecondPlanResumes) {
   ASSERT_EQ(test::run_command(cli() + " sweep --suite " + dir + "/suite.json --rmax 0,7 --vus 1,2 --size 16 --threads 1 -o " +
                                   dir + "/sweep.jsonl", &log), 0) << log;
   ASSERT_EQ(test::run_command(cli() + " plan sph --target-psnr 30 --size 16 --budget " + area + " -i " + dir +
-                                  "/sweep.jsonl --points " + dir + "/none.jsonl", &log), 0) << log;
+                                  "/sweep.jsonl --points " + dir + "/none.jsonl -o " + dir + "/measured.json", &log), 0)
+      << log;
   EXPECT_NE(log.find("4 measured points, 4 meet the target"), std::string::npos) << log;
   EXPECT_NE(log.find("chosen: encoder btc, rmax 7"), std::string::npos) << log;  // one VU, then the fewer raypoints
   EXPECT_NE(log.find("1 VU"), std::string::npos) << log;
   EXPECT_FALSE(std::filesystem::exists(dir + "/none.jsonl"));
+  const std::vector<uint8_t> j = read_file(dir + "/measured.json");
+  const std::string measured(j.begin(), j.end());
+  EXPECT_NE(measured.find("\"points_run\": 0"), std::string::npos) << measured;
+  EXPECT_NE(measured.find("\"chosen\""), std::string::npos) << measured;
 }
 
 // encode and render warn when T sits on the ambient floor, naming both.

@@ -102,6 +102,12 @@ int run_plan(const PlanArgs& a) {
       const Reproduction rep = reproduce_commands(p.chosen->point, p.ranked_by);
       std::printf("  encode:    %s\n  render:    %s\n", rep.encode.c_str(), rep.render.c_str());
     }
+    if (!a.out.empty()) {
+      SearchResult measured;
+      measured.plan = p;
+      measured.reused = p.considered;
+      write_file_atomic(a.out, plan_json(measured, a.scene));
+    }
     return p.chosen ? 0 : 2;
   }
 
