@@ -87,6 +87,10 @@ int run_plan(const PlanArgs& a) {
   f.size = a.size;
   f.max_ns = a.target_ms > 0 ? a.target_ms * 1e6 : a.target_fps > 0 ? 1e9 / a.target_fps : 0;
   f.minimise = a.minimise == "time" ? Objective::kTime : Objective::kClbs;
+  // "board": the committed baseline, from the repository root as the suite's default path is.
+  if (a.budget == "board" && !std::filesystem::exists("docs/area_baseline.json"))
+    throw Error("plan: --budget board reads docs/area_baseline.json from the repository root; run there or give "
+                "--budget FILE (the area flow's JSON)");
   f.area = read_area(a.budget == "board" ? "docs/area_baseline.json" : a.budget);
 
   std::vector<PointResult> known;
