@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include "host_sw/common/error.hpp"
 #include "host_sw/common/file_io.hpp"
@@ -317,6 +318,52 @@ TEST(PlanSearch, FindsTheCheapestPointOfTheFullGrid) {
     ASSERT_TRUE(full.chosen);
     EXPECT_EQ(s.plan.chosen->point.key, full.chosen->point.key) << "minimise " << int(m);
   }
+}
+
+// The search's axes: the study-only and picture axes only when asked for,
+// the board's cache only under the clocked models; with --study a smaller
+// PROM model wins a tie and every line naming it says study-only.
+TEST(PlanSearch, AxesFollowTheRulesAndStudyPointsAreLabelled) {
+  const auto flags = [](const SearchOptions& o) {
+    std::set<std::string> f;
+    for (const SearchAxis& a : search_axes(o, tiny_spheres())) f.insert(a.flag);
+    return f;
+  };
+  SearchOptions o;
+  std::set<std::string> f = flags(o);
+  EXPECT_TRUE(f.count("--cache") && f.count("--lines") && f.count("--encoder") && f.count("--clip"));
+  for (const char* no : {"--offset-bits", "--weight-bits", "--smooth", "--ambient", "--threshold", "--ramp", "--size"})
+    EXPECT_FALSE(f.count(no)) << no;
+  o.filter.study = true;
+  o.filter.allow = {"smooth", "threshold"};
+  o.clocked = true;
+  f = flags(o);
+  EXPECT_TRUE(f.count("--offset-bits") && f.count("--smooth") && f.count("--threshold"));
+  EXPECT_FALSE(f.count("--ambient") || f.count("--cache") || f.count("--lines"));
+
+  SearchOptions s;
+  s.filter.size = 16;
+  s.filter.study = true;
+  s.filter.area = board_area();
+  s.target_psnr = 20;
+  s.threads = 1;
+  s.axes = {{"--offset-bits", {"0", "3"}, false}};
+  auto golden = make_backend("golden", BackendOptions{.threads = 1});
+  PreparedScene scene(tiny_spheres(), 1);
+  const SearchResult r = search_plan(scene, s, *golden);
+  ASSERT_TRUE(r.plan.chosen);
+  EXPECT_EQ(r.plan.chosen->point.config.offset_bits, 3);
+  EXPECT_EQ(r.plan.chosen->hw.prom_bits, uint64_t(1) << 20);  // 2^17 entries of 8 bits
+  const std::string text = describe_plan(r.plan, "sph", 20);
+  size_t at = 0;
+  int lines = 0;
+  while ((at = text.find("ref at 3 offset bits", at)) != std::string::npos) {
+    const size_t start = text.rfind('\n', at) + 1;
+    EXPECT_NE(text.substr(start, at - start).find("[study-only]"), std::string::npos) << text;
+    ++lines;
+    ++at;
+  }
+  EXPECT_GE(lines, 1) << text;
 }
 
 std::string cli() { return RBCVR_CLI; }
