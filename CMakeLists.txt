@@ -82,11 +82,6 @@ rbcvr_layer(render     DIR host_sw/render   DEPS backend tables formats common P
 target_link_libraries(rbcvr_render PUBLIC glm::glm)
 rbcvr_layer(ref        DIR host_sw/ref      DEPS render backend tables formats common)
 rbcvr_layer(perf       DIR host_sw/perf     DEPS render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
-rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
-# host_sw/view: the web page of `rbcvr view` (docs/view.md); it finds the page's
-# sources (web/) in this source tree when nothing else is given.
-rbcvr_layer(view       DIR host_sw/view     DEPS study preprocess ref perf render golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(rbcvr_view PRIVATE RBCVR_VIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # host_sw/scale: the MPI layer (docs/scale.md): the world of ranks,
 # the dynamic work queue, a frame's blocks over ranks. Optional: without MPI
 # it is a one-process stub of the same interface.
@@ -100,6 +95,12 @@ if(RBCVR_MPI AND MPI_CXX_FOUND)
 else()
   set(RBCVR_HAVE_MPI OFF)
 endif()
+# host_sw/study: the sweep, the plan (docs/sweep.md); a sweep goes over MPI ranks through scale.
+rbcvr_layer(study      DIR host_sw/study    DEPS preprocess ref perf render scale golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+# host_sw/view: the web page of `rbcvr view` (docs/view.md); it finds the page's
+# sources (web/) in this source tree when nothing else is given.
+rbcvr_layer(view       DIR host_sw/view     DEPS study preprocess ref perf render scale golden backend tables formats common PRIVATE_LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(rbcvr_view PRIVATE RBCVR_VIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # hls/: the synthesizable unit; it links nothing and includes only hls/.
 rbcvr_layer(hls        DIR hls)
 # hls/ carries #pragma HLS annotations for an HLS tool; the C++ compiler ignores them.

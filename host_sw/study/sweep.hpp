@@ -6,11 +6,14 @@
 // docs/sweep.md describes the fields; `rbcvr sweep` writes one JSON line a point.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "host_sw/formats/image_io.hpp"
 #include "host_sw/preprocess/encoder.hpp"
@@ -36,6 +39,9 @@ struct SceneSpec {
   // every coarse grid point is a fine one). "" = none. truth.hpp.
   std::string truth;
   int truth_scale = 1;
+  // The view's camera with some of it replaced: "eye=X,Y,Z;target=X,Y,Z;up=X,Y,Z;fov=F",
+  // any subset ("" = the view as it is; written to a record only when set).
+  std::string camera;
 };
 
 // Reads a suite file: {"scenes": [{"name", "class", "source", "labels",
@@ -49,6 +55,8 @@ const SceneSpec& find_scene(const std::vector<SceneSpec>& suite, const std::stri
 // edge (eye on the +y face's centre, on the +y+z edge's midpoint), axis (far,
 // but every ray nearly parallel to y: 2 degree field).
 Camera suite_camera(const std::string& view, int nx, int ny, int nz);
+// The scene's camera: its view, then its `camera` overrides; throws naming a bad one.
+Camera scene_camera(const SceneSpec& s, int nx, int ny, int nz);
 
 // One point of the grid. Every field has a flag of the same name in
 // `rbcvr sweep` (point_command spells them).
@@ -83,6 +91,40 @@ struct SweepConfig {
   bool rtl = false;      // also run the RTL card on its PCI bus ("rtl", if registered): the third modeled time
   bool truth = false;    // also measure golden and ref against the scene's analytic truth
 };
+
+// One axis of the sweep: its flag, JSON field and key token, its default, how
+// a value is checked and applied, and how the reproducing command spells it.
+// The grid is the product over the table (sweep_grid); adding an axis is one
+// entry in sweep_axes(). The table's order is the grid's (first = outermost);
+// key_rank / command_rank give where the axis goes in a point's key and
+// command, so that results files written before the table keep their keys
+// and commands.
+struct SweepAxis {
+  std::string flag;            // "--rmax"; `aliases` are other spellings CLI11 takes (",--landing")
+  std::string aliases;
+  std::string help;
+  std::string default_value;   // the value text when the flag is not given
+  enum Kind { kList, kSingle, kSwitch } kind = kList;  // comma list, one value, or a flag without value ("1")
+  int key_rank = 0, command_rank = 0;
+  // Checks one value text and applies it; throws Error naming flag and value.
+  std::function<void(SweepConfig&, const std::string&)> apply;
+  // The value text apply() takes back (the plan moves along an axis by it).
+  std::function<std::string(const SweepConfig&)> value;
+  // The point key's token ("|r3"; "" when the axis is at a default that old keys do not spell).
+  std::function<std::string(const SweepConfig&)> key;
+  // The reproducing command's words (" --rmax 3"; "" when not spelled).
+  std::function<std::string(const SweepConfig&)> command;
+  // The record's "config" field(s).
+  std::function<void(const SweepConfig&, nlohmann::json&)> to_json;
+  std::function<void(const nlohmann::json&, SweepConfig&)> from_json;
+};
+const std::vector<SweepAxis>& sweep_axes();
+const SweepAxis& sweep_axis(const std::string& flag);  // throws naming the flag
+
+// The grid in a fixed order: `values` maps an axis flag to its value text
+// (a comma list for kList axes); absent flags take their default. Every value
+// is checked before any point is made.
+std::vector<SweepConfig> sweep_grid(const std::map<std::string, std::string>& values);
 
 // One frame of a clocked model of the card, beside golden.
 struct ModelRun {
@@ -148,6 +190,12 @@ class PreparedScene {
   std::map<std::string, Variant> variants_;
   std::map<std::string, ShadedScene> truths_;
 };
+
+// The clocked system model and the co-simulated board run the board's cache
+// only (Manhattan, kCacheLines lines): a point asking them for another throws
+// naming the option and its value. run_point() checks it; a sweep checks its
+// grid before any work.
+void check_models(const SweepConfig& c);
 
 // Renders the point on `backend` (golden, or any registered back end), the
 // float ref on the same rays, and the timing model on the frame's trace.
