@@ -347,8 +347,8 @@ ViewSummary write_view(const ViewSpec& s, const std::string& out_dir) {
                    {"target_psnr", s.target_psnr},
                    {"ranked_by", rank_model_name(p.ranked_by)},
                    {"text", describe_plan(p, s.plan_scene, s.target_psnr)}};
-      plan["chosen"] = p.chosen ? json(p.chosen->key) : json(nullptr);
-      if (p.chosen) sum.plan_key = p.chosen->key;
+      plan["chosen"] = p.chosen ? json(p.chosen->point.key) : json(nullptr);
+      if (p.chosen) sum.plan_key = p.chosen->point.key;
       sweep["plan"] = plan;
     }
     data["sweep"] = sweep;
