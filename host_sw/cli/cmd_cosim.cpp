@@ -25,7 +25,8 @@ namespace rbcvr::cli {
 namespace {
 
 struct CosimArgs {
-  std::string dir, scene, out, trace, card = "board";
+  std::string dir, scene, out, trace, timeline, card = "board";
+  uint64_t timeline_bucket = 0;
   int vus = 2, threads = 0, host_latency_timer = 0;
   uint32_t seed = 0;
   bool faults = false, lockstep = false, quiet = false, hit_under_miss = false, poll = false,
@@ -67,6 +68,8 @@ int run_cosim(const CosimArgs& a) {
   std::vector<RayResult> got;
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
+  if (a.lockstep && !a.timeline.empty())
+    throw Error("cosim: --timeline records the whole card on the bus; --lockstep runs a VU alone");
   if (a.lockstep) {
     sim::LockstepOptions lo;
     lo.rtl_seed = a.seed ? a.seed : 1;
@@ -93,6 +96,8 @@ int run_cosim(const CosimArgs& a) {
     bo.poll = a.poll;
     bo.host_latency_timer = a.host_latency_timer;
     bo.trace_path = a.trace;
+    bo.timeline_path = a.timeline;
+    bo.timeline_bucket = a.timeline_bucket;
     if (!a.quiet)
       bo.progress = [](uint64_t clocks, size_t done, size_t total) {
         std::fprintf(stderr, "cosim: %llu clocks, %zu of %zu rays back\n", static_cast<unsigned long long>(clocks),
@@ -123,7 +128,14 @@ int run_cosim(const CosimArgs& a) {
     std::printf("line fills waiting for the bus %llu clocks; VU without a ray %llu", c("fill_wait_clocks"),
                 c("vu0_idle_clocks"));
     if (a.vus > 1) std::printf(" and %llu", c("vu1_idle_clocks"));
-    std::printf(" clocks\n");
+    std::printf(" clocks");
+    if (a.card == "board") {
+      std::printf(", waiting for an element %llu", c("vu0_wait_clocks"));
+      if (a.vus > 1) std::printf(" and %llu", c("vu1_wait_clocks"));
+      std::printf(" clocks");
+    }
+    std::printf("\n");
+    if (!a.timeline.empty()) std::printf("timeline: %s\n", a.timeline.c_str());
     if (a.faults)
       std::printf("faults: host memory retries %llu, disconnects %llu, wait states %llu; GNT# removals %llu\n",
                   c("memory_retries"), c("memory_disconnects"), c("memory_wait_states"), c("gnt_removals"));
@@ -192,7 +204,11 @@ const Registration reg(
                      "ends its ray burst so that a waiting line fill gets the bus (default: 255, or 16 with "
                      "--faults)")
           ->check(CLI::Range(1, 255));
-      sub.add_option("-o,--output", a->out, "write the RTL's results.bin here");
+      sub.add_option("--timeline", a->timeline,
+                     "write the frame over time here (rbcvr-timeline-1 JSON: bus clocks by kind and each VU's "
+                     "busy, wait and idle clocks per bucket; scripts/charts/timeline.py draws it)");
+      sub.add_option("--timeline-bucket", a->timeline_bucket, "clocks in one --timeline bucket (default " + std::to_string(kDefaultTimelineBucket) + ")")
+          ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
       sub.add_flag("-q,--quiet", a->quiet, "no progress on stderr");
       add_threads(sub, a->threads);
       return [a] { return run_cosim(*a); };

@@ -28,6 +28,10 @@ struct FrameSetup {
 // to it and ignores the rest (golden: threads; hls: threads, memory_latency;
 // the system models: vus, seed, trace_path, card; the RTL card: the bus and
 // host fields too).
+// Clocks a timeline bucket holds unless told: the figure 14a frame's
+// 9-12 M clocks in about 2,500 buckets.
+inline constexpr uint64_t kDefaultTimelineBucket = 4096;
+
 struct BackendOptions {
   int threads = 0;             // host worker threads, 0 = all cores (results never depend on it)
   int vus = 2;                 // Visualization Units of a system back end: 1 or 2
@@ -41,6 +45,8 @@ struct BackendOptions {
   int host_latency_timer = 0;  // the host CPU's PCI latency timer in clocks (0: 255, or 16 with faults)
   bool hit_under_miss = false;  // the k1 card's cache controller serves hits during a fill
   bool fill_queue = false;      // the board's cache device queues a second fill (16-bit tags)
+  std::string timeline_path;    // the rtl back end: the frame over time as rbcvr-timeline-1 JSON ("" = none)
+  uint64_t timeline_bucket = 0;  // ... its bucket in clocks (0: kDefaultTimelineBucket)
   // Called now and then during a long run: clocks so far, rays back, rays in all.
   std::function<void(uint64_t clocks, size_t rays_done, size_t rays_total)> progress;
 };

@@ -25,14 +25,26 @@ file(GLOB RBCVR_RTL_VU_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_DIR}/*.v)
 # (and the un-reset SRAM) at random, and a missing reset shows up.
 set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
 option(RBCVR_COVERAGE "Verilate every model with line, toggle and user coverage" OFF)
+# The models that co-simulate whole frames (rbcvr_verilate(... FAST)) compile
+# their generated code for this machine's CPU: measured on the figure 14a
+# frame, -march=native makes the board's eval about 17 % faster (docs/rtl.md,
+# "Co-simulation speed"; -mtune alone, -march=x86-64-v2/v3, -O3 and clang do
+# not). The logic is integer only, so the results are the same bit for bit;
+# OFF for a build that must run on another CPU.
+option(RBCVR_VERILATED_NATIVE "Compile the FAST verilated models with -march=native" ON)
 
 # rbcvr_verilate(PREFIX name TOP module SOURCES ... [INCLUDE_DIRS ...]
-#                [ARGS ...] [TRACE]): one Verilator model into rbcvr_rtl,
+#                [ARGS ...] [TRACE] [FAST]): one Verilator model into rbcvr_rtl,
 # with the flags every model shares (RBCVR_VERILATOR_ARGS, the optimisation
 # levels, coverage when RBCVR_COVERAGE is on). ARGS are this model's own
-# parameters and defines; TRACE gives it an FST trace.
+# parameters and defines; TRACE gives it an FST trace; FAST marks a model
+# that runs whole frames (RBCVR_VERILATED_NATIVE).
 function(rbcvr_verilate)
-  cmake_parse_arguments(V "TRACE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
+  cmake_parse_arguments(V "TRACE;FAST" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
+  set(opt_fast -O2)
+  if(V_FAST AND RBCVR_VERILATED_NATIVE)
+    list(APPEND opt_fast -march=native)
+  endif()
   set(extra)
   if(V_TRACE)
     list(APPEND extra TRACE_FST)
@@ -47,7 +59,7 @@ function(rbcvr_verilate)
     PREFIX ${V_PREFIX}
     ${extra}
     VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS}
-    OPT_FAST -O2
+    OPT_FAST ${opt_fast}
     OPT_SLOW -O1
     OPT_GLOBAL -O2)
 endfunction()

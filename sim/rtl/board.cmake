@@ -27,7 +27,7 @@ foreach(cfg "Vrbcvr_board;2;" "Vrbcvr_board1;1;" "Vrbcvr_board_fq;2;+define+RBCV
   list(GET cfg 1 vus)
   list(GET cfg 2 defines)
   separate_arguments(defines)
-  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_board_bench TRACE
+  rbcvr_verilate(PREFIX ${prefix} TOP rbcvr_board_bench TRACE FAST
     SOURCES ${RBCVR_RTL_BOARD_SOURCES}
     INCLUDE_DIRS ${RBCVR_RTL_BOARD_DIRS}
     ARGS -GVUS=${vus} -DRBCVR_OBSERVE --timescale 1ns/1ps ${defines})

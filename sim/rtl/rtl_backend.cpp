@@ -4,6 +4,7 @@
 #include <string>
 
 #include "host_sw/common/error.hpp"
+#include "host_sw/common/file_io.hpp"
 #include "host_sw/vu/vu_backend.hpp"
 #include "sim/chunked_backend.hpp"
 #include "sim/rtl/rtl_system.hpp"
@@ -27,6 +28,8 @@ class RtlSystemBackend : public VuBackend {
     opt_.host_latency_timer = o.host_latency_timer;
     opt_.hit_under_miss = o.hit_under_miss;
     opt_.fill_queue = o.fill_queue;
+    timeline_path_ = o.timeline_path;
+    if (!timeline_path_.empty()) opt_.timeline_bucket = o.timeline_bucket ? o.timeline_bucket : kDefaultTimelineBucket;
     if (o.progress) {
       opt_.progress_every = 1u << 22;
       opt_.progress = [f = o.progress](const sim::RtlProgress& p) { f(p.clocks, p.rays_done, p.rays_total); };
@@ -52,6 +55,8 @@ class RtlSystemBackend : public VuBackend {
       sys_.reset();  // a failed frame leaves the bus in no known state
       throw;
     }
+    // The frame over time: one file a frame (the last frame's stays).
+    if (!timeline_path_.empty()) write_file_atomic(timeline_path_, sim::timeline_json(s.timeline));
     RunStats st;
     st.clocked = true;
     st.clocks = s.clocks;
@@ -69,6 +74,8 @@ class RtlSystemBackend : public VuBackend {
                    {"fill_wait_clocks", s.fill_wait_clocks},
                    {"vu0_idle_clocks", s.vu_idle_clocks[0]},
                    {"vu1_idle_clocks", s.vu_idle_clocks[1]},
+                   {"vu0_wait_clocks", s.vu_wait_clocks[0]},
+                   {"vu1_wait_clocks", s.vu_wait_clocks[1]},
                    {"host_transactions", s.host_transactions},
                    {"memory_retries", s.memory_retries},
                    {"memory_disconnects", s.memory_disconnects},
@@ -79,6 +86,7 @@ class RtlSystemBackend : public VuBackend {
 
  private:
   sim::RtlSystemOptions opt_;
+  std::string timeline_path_;
   std::unique_ptr<sim::RtlSystem> sys_;
   const RbcImage* loaded_ = nullptr;
   const uint32_t* loaded_slots_ = nullptr;

@@ -84,6 +84,8 @@ struct CardOut {
   uint8_t vu_err = 0, vu_idle = 3;
   bool inta = false;  // INTA# driven low
   bool bus_fault = false;  // the board: two drivers on LD or CD
+  // The board: each VU's request channel at the cache device's pins.
+  uint8_t vu_req = 0, vu_ready = 0, vu_rsp = 0;
 };
 
 class Card {
@@ -155,6 +157,11 @@ class VerilatedCard final : public Card {
     o.vu_idle = uint8_t(t.dbg_vu_idle_o);
     o.inta = t.inta_oe_o;
     if constexpr (requires { t.dbg_bus_fault_o; }) o.bus_fault = t.dbg_bus_fault_o;
+    if constexpr (requires { t.dbg_vu_req_o; }) {
+      o.vu_req = uint8_t(t.dbg_vu_req_o);
+      o.vu_ready = uint8_t(t.dbg_vu_ready_o);
+      o.vu_rsp = uint8_t(t.dbg_vu_rsp_o);
+    }
     return o;
   }
 
@@ -235,6 +242,15 @@ struct RtlSystem::Impl {
   BusCycles bus;
   uint64_t lookups_total = 0, hits_total = 0, fill_waits = 0;
   uint64_t vu_idle_clocks[kMaxUnits] = {0, 0};
+  uint64_t vu_wait_clocks[kMaxUnits] = {0, 0};
+  // Each VU's element request: taken by the cache device and not answered
+  // yet, and the clocks it has been out (VuState::kWait beyond a hit's).
+  bool vu_taken[kMaxUnits] = {false, false};
+  int vu_out_clocks[kMaxUnits] = {0, 0};
+  // The timeline of the frame in progress (timeline_bucket), from clock tl_start.
+  RtlTimeline tl;
+  bool tl_on = false;
+  uint64_t tl_start = 0;
   std::vector<Purpose> purpose;  // per host transaction id
   size_t cpu_head = 0;           // the first host transaction not done
   std::vector<CacheLookup> lookups;
@@ -331,13 +347,28 @@ struct RtlSystem::Impl {
       throw Error("rtl system: PCI protocol violation at clock " + std::to_string(v.clock) + ": " +
                   pci::Monitor::rule_name(v.rule) + ": " + v.what);
     }
-    account(s, x);
+    const BusKind kind = account(s, x);
     // A line fill waiting for the bus (REQ# asserted, someone else on it or
-    // no grant yet); a VU without a ray while the frame is not done.
+    // no grant yet); a VU without a ray while the frame is not done, or
+    // waiting for an element.
     if (!co.req_n && s.driver[pci::kFrame] != x.card_id && s.driver[pci::kIrdy] != x.card_id) ++fill_waits;
-    if (rays_done < rays_total)
-      for (int u = 0; u < opt.vus; ++u)
-        if (co.vu_idle >> u & 1u) ++vu_idle_clocks[u];
+    VuState vs[kMaxUnits] = {VuState::kBusy, VuState::kBusy};
+    for (int u = 0; u < opt.vus; ++u) {
+      const bool asks = co.vu_req >> u & 1u;
+      const bool out = asks || vu_taken[u];
+      vu_out_clocks[u] = out ? vu_out_clocks[u] + 1 : 0;
+      if (co.vu_rsp >> u & 1u) vu_taken[u] = false;
+      else if (asks && (co.vu_ready >> u & 1u)) vu_taken[u] = true;
+      if (rays_done < rays_total && (co.vu_idle >> u & 1u)) {
+        vs[u] = VuState::kIdle;
+        ++vu_idle_clocks[u];
+      } else if (vu_out_clocks[u] > kVuHitRoundTrip) {
+        vs[u] = VuState::kWait;
+        ++vu_wait_clocks[u];
+      }
+      if (co.vu_rsp >> u & 1u) vu_out_clocks[u] = 0;
+    }
+    if (tl_on) record_timeline(kind, vs);
 
     CardIn in;
     in.bus = s;
@@ -380,24 +411,41 @@ struct RtlSystem::Impl {
 
   // Which kind of transfer this clock carries, by the master driving IRDY#
   // (else FRAME#).
-  void account(const pci::Signals& s, const Bench& x) {
+  BusKind account(const pci::Signals& s, const Bench& x) {
     int owner = s.driver[pci::kIrdy];
     if (owner == pci::kNobody) owner = s.driver[pci::kFrame];
     if (owner == pci::kNobody) {
       ++bus.idle;
-    } else if (owner == x.card_id) {
+      return BusKind::kIdle;
+    }
+    if (owner == x.card_id) {
       ++bus.fills;
-    } else if (owner == x.cpu_id) {
+      return BusKind::kFill;
+    }
+    if (owner == x.cpu_id) {
       while (cpu_head < purpose.size() && x.cpu.txn(cpu_head).done()) ++cpu_head;
       switch (cpu_head < purpose.size() ? purpose[cpu_head] : Purpose::kOther) {
-        case Purpose::kRay: ++bus.ray_writes; break;
-        case Purpose::kResult: ++bus.result_reads; break;
-        case Purpose::kPoll: ++bus.polls; break;
-        case Purpose::kOther: ++bus.other; break;
+        case Purpose::kRay: ++bus.ray_writes; return BusKind::kRay;
+        case Purpose::kResult: ++bus.result_reads; return BusKind::kResult;
+        case Purpose::kPoll: ++bus.polls; return BusKind::kStatus;
+        case Purpose::kOther: break;
       }
-    } else {
-      ++bus.other;
     }
+    ++bus.other;
+    return BusKind::kOther;
+  }
+
+  // This clock into the timeline's bucket (the clock numbered from tl_start).
+  void record_timeline(BusKind kind, const VuState* vs) {
+    const size_t i = size_t((now - tl_start) / tl.bucket_clocks);
+    if (i == tl.buckets()) {
+      for (auto& v : tl.bus) v.push_back(0);
+      for (int u = 0; u < tl.vus; ++u)
+        for (auto& v : tl.vu[u]) v.push_back(0);
+    }
+    ++tl.bus[int(kind)][i];
+    for (int u = 0; u < tl.vus; ++u) ++tl.vu[u][int(vs[u])][i];
+    ++tl.clocks;
   }
 
   // ---- Host transactions --------------------------------------------------------
@@ -499,7 +547,16 @@ struct RtlSystem::Impl {
       const BusCycles bus0 = bus;
       const uint64_t lookups0 = lookups_total, hits0 = hits_total, waits0 = fill_waits;
       const uint64_t idle0[kMaxUnits] = {vu_idle_clocks[0], vu_idle_clocks[1]};
+      const uint64_t wait0[kMaxUnits] = {vu_wait_clocks[0], vu_wait_clocks[1]};
       const uint64_t t0 = now;
+      if (opt.timeline_bucket) {
+        tl = RtlTimeline{};
+        tl.bucket_clocks = opt.timeline_bucket;
+        tl.vus = opt.vus;
+        tl.vu_wait_known = opt.card == RtlCard::kBoard;
+        tl_start = now;
+        tl_on = true;
+      }
       const pci::HostMemory::Stats mem0 = b->mem.stats();
       const uint64_t removals0 = b->arb.removals();
       const size_t txn0 = purpose.size();
@@ -513,7 +570,11 @@ struct RtlSystem::Impl {
       st.hits = hits_total - hits0;
       st.misses = st.fetches - st.hits;
       st.fill_wait_clocks = fill_waits - waits0;
-      for (int u = 0; u < kMaxUnits; ++u) st.vu_idle_clocks[u] = vu_idle_clocks[u] - idle0[u];
+      for (int u = 0; u < kMaxUnits; ++u) {
+        st.vu_idle_clocks[u] = vu_idle_clocks[u] - idle0[u];
+        st.vu_wait_clocks[u] = vu_wait_clocks[u] - wait0[u];
+      }
+      if (tl_on) st.timeline = std::move(tl);
       const pci::HostMemory::Stats& mem = b->mem.stats();
       st.memory_retries = mem.retries - mem0.retries;
       st.memory_disconnects = mem.disconnects_with_data + mem.disconnects_without_data -
@@ -529,6 +590,8 @@ struct RtlSystem::Impl {
       st.finished = false;
       st.clocks = now - frame_start;
     }
+    tl_on = false;
+    tl = RtlTimeline{};
     stop_at = 0;
     frame_limit = 0;
     st.rays = rays_done;
@@ -648,6 +711,11 @@ struct RtlSystem::Impl {
 
   void reset() {
     card->reset();
+    for (int u = 0; u < kMaxUnits; ++u) {
+      vu_taken[u] = false;
+      vu_out_clocks[u] = 0;
+    }
+    tl_on = false;
     make_bench();
     need_invalidate = true;
     vu_error = false;
@@ -672,6 +740,45 @@ int RtlSystem::vus() const { return impl_->opt.vus; }
 uint64_t RtlSystem::clock() const { return impl_->now; }
 const std::vector<CacheLookup>& RtlSystem::lookups() const { return impl_->lookups; }
 void RtlSystem::clear_lookups() { impl_->lookups.clear(); }
+
+namespace {
+
+void json_array(std::string& o, const std::vector<uint32_t>& v) {
+  o += '[';
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) o += ',';
+    o += std::to_string(v[i]);
+  }
+  o += ']';
+}
+
+}  // namespace
+
+std::string timeline_json(const RtlTimeline& t) {
+  static const char* const kBusNames[kBusKinds] = {"fill", "ray", "result", "status", "other", "idle"};
+  static const char* const kVuNames[kVuStates] = {"busy", "wait", "idle"};
+  std::string o = "{\n  \"format\": \"rbcvr-timeline-1\",\n";
+  o += "  \"clock_ns\": " + std::to_string(int(kPciClockNs)) + ",\n";
+  o += "  \"bucket_clocks\": " + std::to_string(t.bucket_clocks) + ",\n";
+  o += "  \"clocks\": " + std::to_string(t.clocks) + ",\n";
+  o += "  \"vus\": " + std::to_string(t.vus) + ",\n";
+  o += "  \"bus\": {";
+  for (int k = 0; k < kBusKinds; ++k) {
+    o += std::string(k ? ",\n" : "\n") + "    \"" + kBusNames[k] + "\": ";
+    json_array(o, t.bus[k]);
+  }
+  o += "\n  },\n  \"vu\": [";
+  for (int u = 0; u < t.vus; ++u) {
+    o += u ? ",\n    {" : "\n    {";
+    for (int k = 0; k < kVuStates; ++k) {
+      o += std::string(k ? ", " : "") + "\"" + kVuNames[k] + "\": ";
+      json_array(o, t.vu[u][k]);
+    }
+    o += '}';
+  }
+  o += "\n  ]\n}\n";
+  return o;
+}
 
 const char* rtl_card_name(RtlCard c) { return c == RtlCard::kBoard ? "board" : "k1"; }
 

@@ -44,6 +44,41 @@ struct BusCycles {
   BusCycles& operator-=(const BusCycles& o);
 };
 
+// The bus kinds of BusCycles, as the timeline's arrays are indexed.
+enum class BusKind : uint8_t { kFill, kRay, kResult, kStatus, kOther, kIdle };
+inline constexpr int kBusKinds = 6;
+
+// A VU's clock: busy (a ray running: computing, or a hit's own round trip),
+// waiting for an element (its request out longer than an uncontended hit's
+// kVuHitRoundTrip clocks: a miss's fill, a deferred lookup, the other VU's
+// take), idle (no ray, while the frame has rays not back).
+enum class VuState : uint8_t { kBusy, kWait, kIdle };
+inline constexpr int kVuStates = 3;
+// The clocks an uncontended hit's request is out at the cache device's pins,
+// from the first clock of req_valid to its rsp_valid (both counted): ready
+// offered a clock after the ask, the answer 4 clocks after the take
+// (rtl/cache/rbcvr_board_cache_ctrl.v).
+inline constexpr int kVuHitRoundTrip = 6;
+
+// The frame over time (RtlSystemOptions::timeline_bucket): per bucket of
+// bucket_clocks clocks (the last one may be shorter) the bus clocks of each
+// kind, classified as BusCycles counts them, and each VU's clocks by state.
+// Every bucket's bus kinds sum to its length, so do each VU's states; the
+// sums over the buckets are the frame's BusCycles and clocks.
+struct RtlTimeline {
+  uint64_t bucket_clocks = 0;
+  uint64_t clocks = 0;
+  int vus = 0;
+  // The k+1 card has no request channel on its pins for the harness: its
+  // VUs are busy or idle, never "wait" (false).
+  bool vu_wait_known = false;
+  std::vector<uint32_t> bus[kBusKinds];             // indexed by BusKind
+  std::vector<uint32_t> vu[2][kVuStates];           // indexed by VuState
+  size_t buckets() const { return bus[0].size(); }
+};
+// "rbcvr-timeline-1" JSON (docs/rtl.md, "The bus over time").
+std::string timeline_json(const RtlTimeline& t);
+
 struct RtlSystemStats {
   bool finished = false;    // every ray came back (false: stopped by stop_after)
   uint64_t clocks = 0;      // first frame-register write to the last result read
@@ -56,6 +91,8 @@ struct RtlSystemStats {
   uint64_t gnt_removals = 0;
   uint64_t fill_wait_clocks = 0;   // the card's REQ# asserted while it was not on the bus
   uint64_t vu_idle_clocks[2] = {0, 0};  // a VU without a ray (waiting for the host)
+  uint64_t vu_wait_clocks[2] = {0, 0};  // a VU waiting for an element (VuState::kWait)
+  RtlTimeline timeline;     // the frame over time (empty unless timeline_bucket)
   double ns() const { return double(clocks) * kPciClockNs; }
   double hit_ratio() const { return hits + misses ? double(hits) / double(hits + misses) : 0.0; }
 };
@@ -131,6 +168,9 @@ struct RtlSystemOptions {
   // read: 8 makes a line fill the paper's 450 ns (15 clocks).
   int memory_first_trdy = 8;
   bool record_lookups = false;
+  // Non-zero: run_frame records the frame over time in buckets of this many
+  // clocks (RtlSystemStats::timeline). 0: nothing recorded (one test a clock).
+  uint64_t timeline_bucket = 0;
   // true: every clock evaluates the card's falling edge too, as with a
   // trace. The default skips that eval (it only settles the input logic
   // again, verilated_harness.hpp); tests/rtl/test_rtl_system.cpp shows both

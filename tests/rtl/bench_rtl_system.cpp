@@ -8,15 +8,24 @@
 // (Iterations(1)); docs/rtl.md quotes the numbers.
 //
 //   build-d/tests/rtl/bench_rtl_system --benchmark_out=rtl.json --benchmark_out_format=json
+//
+// With RBCVR_TIMELINE_DIR set, every frame also records its timeline
+// (RtlSystemOptions::timeline_bucket, 4096 clocks) and writes it there as
+// rbcvr-timeline-1 JSON named after the benchmark's arguments
+// (scripts/charts/timeline.py draws it; docs/figures/board_timeline.png).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
 
+#include "host_sw/common/file_io.hpp"
 #include "host_sw/formats/vector_files.hpp"
+#include "host_sw/vu/vu_backend.hpp"
 #include "host_sw/perf/cache_model.hpp"
 #include "host_sw/perf/frame_bounds.hpp"
 #include "host_sw/perf/table1.hpp"
@@ -96,6 +105,8 @@ void BM_RtlSystem(benchmark::State& state) {
   opt.hit_under_miss = state.range(5) != 0;
   opt.card = state.range(6) == 1 ? sim::RtlCard::kK1 : sim::RtlCard::kBoard;
   opt.fill_queue = state.range(6) == 2;
+  const char* timeline_dir = std::getenv("RBCVR_TIMELINE_DIR");
+  if (timeline_dir && *timeline_dir) opt.timeline_bucket = kDefaultTimelineBucket;
   state.SetLabel(std::string(sim::rtl_card_name(opt.card)) + " " + kFrames[state.range(0)] +
                  (vus == 1 ? " 1 VU" : " 2 VUs") +
                  (vus == 2 && opt.hit_under_miss ? " hit-under-miss" : "") +
@@ -112,6 +123,13 @@ void BM_RtlSystem(benchmark::State& state) {
     st = sys.run_frame(weight_table().data(), f->frame, f->rays, out);
     cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (opt.timeline_bucket) {
+    char name[160];
+    std::snprintf(name, sizeof name, "/timeline_%d_%d_%d_%d_%d_%d_%d.json", int(state.range(0)), int(state.range(1)),
+                  int(state.range(2)), int(state.range(3)), int(state.range(4)), int(state.range(5)),
+                  int(state.range(6)));
+    write_file_atomic(std::string(timeline_dir) + name, sim::timeline_json(st.timeline));
   }
   const sim::BusCycles& b = st.bus;
   state.counters["rays"] = double(f->rays.size());

@@ -50,7 +50,13 @@ module rbcvr_board_bench #(
   output wire [20:0] dbg_blk_o,        // ... for this block {Zb, Yb, Xb}
   output wire [1:0]  dbg_vu_err_o,     // each VU's sticky error flag
   output wire [1:0]  dbg_vu_idle_o,    // each VU has no ray running
-  output wire        dbg_bus_fault_o   // two drivers on LD or CD in this clock
+  output wire        dbg_bus_fault_o,  // two drivers on LD or CD in this clock
+  // Each VU's element request channel at the cache device's pins (the
+  // harness's timeline: a VU waiting for an element). The board has no such
+  // pins for the bench: hierarchical references, read only.
+  output wire [1:0]  dbg_vu_req_o,     // req_valid: the VU asks for an element
+  output wire [1:0]  dbg_vu_ready_o,   // req_ready: the cache device takes it in this clock
+  output wire [1:0]  dbg_vu_rsp_o      // rsp_valid: the element is on CD
 );
   wire [19:0] prom0_addr, prom1_addr;
   wire [7:0]  prom0_data, prom1_data;
@@ -115,4 +121,7 @@ module rbcvr_board_bench #(
     .prom1_addr_o (prom1_addr),
     .prom1_data_i (prom1_data)
   );
+  assign dbg_vu_req_o   = u_board.req_valid;
+  assign dbg_vu_ready_o = u_board.req_ready;
+  assign dbg_vu_rsp_o   = u_board.rsp_valid;
 endmodule
