@@ -209,6 +209,7 @@ const Registration reg(
                      "busy, wait and idle clocks per bucket; scripts/charts/timeline.py draws it)");
       sub.add_option("--timeline-bucket", a->timeline_bucket, "clocks in one --timeline bucket (default " + std::to_string(kDefaultTimelineBucket) + ")")
           ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
+      sub.add_option("-o,--output", a->out, "write the RTL's results.bin here");
       sub.add_flag("-q,--quiet", a->quiet, "no progress on stderr");
       add_threads(sub, a->threads);
       return [a] { return run_cosim(*a); };

@@ -25,25 +25,37 @@ file(GLOB RBCVR_RTL_VU_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_DIR}/*.v)
 # (and the un-reset SRAM) at random, and a missing reset shows up.
 set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
 option(RBCVR_COVERAGE "Verilate every model with line, toggle and user coverage" OFF)
-# The models that co-simulate whole frames (rbcvr_verilate(... FAST)) compile
-# their generated code for this machine's CPU: measured on the figure 14a
-# frame, -march=native makes the board's eval about 17 % faster (docs/rtl.md,
-# "Co-simulation speed"; -mtune alone, -march=x86-64-v2/v3, -O3 and clang do
-# not). The logic is integer only, so the results are the same bit for bit;
-# OFF for a build that must run on another CPU.
-option(RBCVR_VERILATED_NATIVE "Compile the FAST verilated models with -march=native" ON)
+# The models that co-simulate whole frames (rbcvr_verilate(... FAST)) can be
+# compiled with a profile of their own eval (gcc's -fprofile-use), which
+# makes the board's co-simulation 12-18 % faster (docs/rtl.md, "Co-simulation
+# speed"; measured: -march=native, -mtune, -O3, -Os and clang do not pay).
+# Two builds: "generate" instruments them, a run writes the profile into
+# build/pgo, "use" compiles with it (scripts/pgo_board.sh does all three).
+# The profile changes only the code's layout and branches: the same results
+# bit for bit. "" (the default): no profile.
+set(RBCVR_VERILATED_PGO "" CACHE STRING "Profile-guided build of the FAST verilated models: '', generate or use")
+set(RBCVR_VERILATED_PGO_DIR ${CMAKE_BINARY_DIR}/pgo)
+if(RBCVR_VERILATED_PGO STREQUAL "generate")
+  set(RBCVR_PGO_FLAGS -fprofile-generate -fprofile-update=single -fprofile-dir=${RBCVR_VERILATED_PGO_DIR})
+  target_link_libraries(rbcvr_rtl PUBLIC gcov)
+elseif(RBCVR_VERILATED_PGO STREQUAL "use")
+  set(RBCVR_PGO_FLAGS -fprofile-use -fprofile-dir=${RBCVR_VERILATED_PGO_DIR} -fprofile-partial-training
+      -Wno-missing-profile)
+elseif(NOT RBCVR_VERILATED_PGO STREQUAL "")
+  message(FATAL_ERROR "RBCVR_VERILATED_PGO is '${RBCVR_VERILATED_PGO}': '', generate or use")
+endif()
 
 # rbcvr_verilate(PREFIX name TOP module SOURCES ... [INCLUDE_DIRS ...]
 #                [ARGS ...] [TRACE] [FAST]): one Verilator model into rbcvr_rtl,
 # with the flags every model shares (RBCVR_VERILATOR_ARGS, the optimisation
 # levels, coverage when RBCVR_COVERAGE is on). ARGS are this model's own
 # parameters and defines; TRACE gives it an FST trace; FAST marks a model
-# that runs whole frames (RBCVR_VERILATED_NATIVE).
+# that runs whole frames (RBCVR_VERILATED_PGO).
 function(rbcvr_verilate)
   cmake_parse_arguments(V "TRACE;FAST" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
   set(opt_fast -O2)
-  if(V_FAST AND RBCVR_VERILATED_NATIVE)
-    list(APPEND opt_fast -march=native)
+  if(V_FAST)
+    list(APPEND opt_fast ${RBCVR_PGO_FLAGS})
   endif()
   set(extra)
   if(V_TRACE)
