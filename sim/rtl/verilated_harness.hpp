@@ -151,14 +151,12 @@ pci::Drive pci_outputs(const V& t) {
   d.devsel_n = t.devsel_n_o;
   d.stop_n = t.stop_n_o;
   d.perr_n = t.perr_n_o;
-  const struct {
-    bool on;
-    pci::Line line;
-  } oe[] = {{bool(t.ad_oe_o), pci::kAd},         {bool(t.cbe_oe_o), pci::kCbe},   {bool(t.par_oe_o), pci::kPar},
-            {bool(t.frame_oe_o), pci::kFrame},   {bool(t.irdy_oe_o), pci::kIrdy}, {bool(t.trdy_oe_o), pci::kTrdy},
-            {bool(t.devsel_oe_o), pci::kDevsel}, {bool(t.stop_oe_o), pci::kStop}, {bool(t.perr_oe_o), pci::kPerr}};
-  for (const auto& e : oe)
-    if (e.on) d.oe |= pci::line_bit(e.line);
+  // Each enable into its line's bit, without branches (every clock, for
+  // every card).
+  auto on = [](auto oe, pci::Line l) { return uint16_t(uint16_t(oe & 1u) << l); };
+  d.oe = uint16_t(on(t.ad_oe_o, pci::kAd) | on(t.cbe_oe_o, pci::kCbe) | on(t.par_oe_o, pci::kPar) |
+                  on(t.frame_oe_o, pci::kFrame) | on(t.irdy_oe_o, pci::kIrdy) | on(t.trdy_oe_o, pci::kTrdy) |
+                  on(t.devsel_oe_o, pci::kDevsel) | on(t.stop_oe_o, pci::kStop) | on(t.perr_oe_o, pci::kPerr));
   return d;
 }
 
