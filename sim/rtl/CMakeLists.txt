@@ -25,14 +25,38 @@ file(GLOB RBCVR_RTL_VU_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_DIR}/*.v)
 # (and the un-reset SRAM) at random, and a missing reset shows up.
 set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
 option(RBCVR_COVERAGE "Verilate every model with line, toggle and user coverage" OFF)
+# The models that co-simulate whole frames (rbcvr_verilate(... FAST)) can be
+# compiled with a profile of their own eval (gcc's -fprofile-use), which
+# makes the board's co-simulation 12-18 % faster (docs/rtl.md, "Co-simulation
+# speed"; measured: -march=native, -mtune, -O3, -Os and clang do not pay).
+# Two builds: "generate" instruments them, a run writes the profile into
+# build/pgo, "use" compiles with it (scripts/pgo_board.sh does all three).
+# The profile changes only the code's layout and branches: the same results
+# bit for bit. "" (the default): no profile.
+set(RBCVR_VERILATED_PGO "" CACHE STRING "Profile-guided build of the FAST verilated models: '', generate or use")
+set(RBCVR_VERILATED_PGO_DIR ${CMAKE_BINARY_DIR}/pgo)
+if(RBCVR_VERILATED_PGO STREQUAL "generate")
+  set(RBCVR_PGO_FLAGS -fprofile-generate -fprofile-update=single -fprofile-dir=${RBCVR_VERILATED_PGO_DIR})
+  target_link_libraries(rbcvr_rtl PUBLIC gcov)
+elseif(RBCVR_VERILATED_PGO STREQUAL "use")
+  set(RBCVR_PGO_FLAGS -fprofile-use -fprofile-dir=${RBCVR_VERILATED_PGO_DIR} -fprofile-partial-training
+      -Wno-missing-profile)
+elseif(NOT RBCVR_VERILATED_PGO STREQUAL "")
+  message(FATAL_ERROR "RBCVR_VERILATED_PGO is '${RBCVR_VERILATED_PGO}': '', generate or use")
+endif()
 
 # rbcvr_verilate(PREFIX name TOP module SOURCES ... [INCLUDE_DIRS ...]
-#                [ARGS ...] [TRACE]): one Verilator model into rbcvr_rtl,
+#                [ARGS ...] [TRACE] [FAST]): one Verilator model into rbcvr_rtl,
 # with the flags every model shares (RBCVR_VERILATOR_ARGS, the optimisation
 # levels, coverage when RBCVR_COVERAGE is on). ARGS are this model's own
-# parameters and defines; TRACE gives it an FST trace.
+# parameters and defines; TRACE gives it an FST trace; FAST marks a model
+# that runs whole frames (RBCVR_VERILATED_PGO).
 function(rbcvr_verilate)
-  cmake_parse_arguments(V "TRACE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
+  cmake_parse_arguments(V "TRACE;FAST" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
+  set(opt_fast -O2)
+  if(V_FAST)
+    list(APPEND opt_fast ${RBCVR_PGO_FLAGS})
+  endif()
   set(extra)
   if(V_TRACE)
     list(APPEND extra TRACE_FST)
@@ -47,7 +71,7 @@ function(rbcvr_verilate)
     PREFIX ${V_PREFIX}
     ${extra}
     VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS}
-    OPT_FAST -O2
+    OPT_FAST ${opt_fast}
     OPT_SLOW -O1
     OPT_GLOBAL -O2)
 endfunction()
