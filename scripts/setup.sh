@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  verilator yosys gtkwave
+  verilator yosys gtkwave lcov
   z3 boolector
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev

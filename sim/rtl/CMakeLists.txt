@@ -24,12 +24,24 @@ file(GLOB RBCVR_RTL_VU_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_DIR}/*.v)
 # the context's randReset(), so a test with randReset(2) starts every register
 # (and the un-reset SRAM) at random, and a missing reset shows up.
 set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-option(RBCVR_COVERAGE "Verilate every model with line, toggle and user coverage" OFF)
+# RBCVR_COVERAGE (scripts/coverage.sh): every model with line and user
+# coverage (the functional cover points of rtl/formal/rbcvr_*_cover.v, bound
+# into the units they watch by rtl/formal/rbcvr_cover_binds.v; neither is
+# seen by synthesis). Toggle coverage is left out: it multiplies the
+# generated code of the board models and says nothing the cover points and
+# line coverage do not. The harness writes each context's counts when it is
+# destroyed (coverage_dump.hpp).
+option(RBCVR_COVERAGE "Verilate every model with line and user coverage" OFF)
+file(GLOB RBCVR_COVER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/formal/rbcvr_*_cover.v)
+list(APPEND RBCVR_COVER_SOURCES ${PROJECT_SOURCE_DIR}/rtl/formal/rbcvr_cover_binds.v)
+if(RBCVR_COVERAGE)
+  target_compile_definitions(rbcvr_rtl PUBLIC RBCVR_COVERAGE_DUMP)
+endif()
 
 # rbcvr_verilate(PREFIX name TOP module SOURCES ... [INCLUDE_DIRS ...]
 #                [ARGS ...] [TRACE]): one Verilator model into rbcvr_rtl,
 # with the flags every model shares (RBCVR_VERILATOR_ARGS, the optimisation
-# levels, coverage when RBCVR_COVERAGE is on). ARGS are this model's own
+# levels, coverage and the cover modules when RBCVR_COVERAGE is on). ARGS are this model's own
 # parameters and defines; TRACE gives it an FST trace.
 function(rbcvr_verilate)
   cmake_parse_arguments(V "TRACE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
@@ -37,16 +49,19 @@ function(rbcvr_verilate)
   if(V_TRACE)
     list(APPEND extra TRACE_FST)
   endif()
+  set(cover_args)
+  set(cover_sources)
   if(RBCVR_COVERAGE)
-    list(APPEND extra COVERAGE)
+    set(cover_args --coverage-line --coverage-user +define+RBCVR_COVER)
+    set(cover_sources ${RBCVR_COVER_SOURCES})
   endif()
   verilate(rbcvr_rtl
-    SOURCES ${V_SOURCES}
+    SOURCES ${V_SOURCES} ${cover_sources}
     INCLUDE_DIRS ${V_INCLUDE_DIRS}
     TOP_MODULE ${V_TOP}
     PREFIX ${V_PREFIX}
     ${extra}
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS}
+    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS} ${cover_args}
     OPT_FAST -O2
     OPT_SLOW -O1
     OPT_GLOBAL -O2)

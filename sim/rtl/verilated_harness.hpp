@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "host_sw/common/error.hpp"
+#include "sim/rtl/coverage_dump.hpp"
 #include "sim/pci/pci_signals.hpp"
 
 namespace rbcvr::sim {
@@ -50,6 +51,9 @@ class VerilatedHarness {
   ~VerilatedHarness() {
     if (fst_) fst_->close();
     top_->final();
+#if defined(RBCVR_COVERAGE_DUMP)
+    coverage_dump(*ctx_, top_->name());
+#endif
     fst_.reset();
     top_.reset();
     // Verilator keeps the thread's context as a bare pointer; leave none
