@@ -56,9 +56,9 @@ QUICK_SUITES=(
   test_rtl_pci_device
   test_rtl_cache_device
   test_rtl_cache
-  "test_rtl_vu_random:*Latency1*:*Stall*"
-  test_rtl_vu_fit
-  "test_rtl_system:*Board*"
+  "test_rtl_vu_random:*latency1:*stalling"
+  "test_rtl_vu_fit:*VuFitRandom*"
+  "test_rtl_system:*surface_board_2vu_skips:*surface_k1_2vu_hum_skips:*surface_board_2vu_fillq_skips"
 )
 ALL_SUITES=(
   test_rtl_pci_target test_rtl_pci_master test_rtl_pci_device test_rtl_pci_monitor
@@ -167,7 +167,8 @@ say("  %-14s %5d / %5d  %5.1f %%" % ("overall", tot_hit, tot, 100.0 * tot_hit / 
 unused = sorted(os.path.relpath(f, root) for f in glob.glob(os.path.join(root, "rtl", "*", "*.v"))
                 if "/rtl/formal/" not in f and os.path.relpath(f, root) not in rtl)
 if unused:
-    say("files in no verilated model: " + " ".join(unused))
+    # Only wiring (continuous assigns, instances): no line point of its own.
+    say("files without a line coverage point (wiring only, or in no model): " + " ".join(unused))
 say("lines never reached (file: lines):")
 for f in sorted(rtl):
     miss = sorted(n for n, c in rtl[f].items() if c == 0)

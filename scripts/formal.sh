@@ -4,7 +4,7 @@
 #
 #   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
 #
-# UNIT: pci_master, elem_arbiter, pci_parity, pci_config (default: all).  --quick (default) fits the
+# UNIT: pci_master, pci_target, elem_arbiter, pci_parity, pci_config (default: all).  --quick (default) fits the
 # CI budget; --all adds the z3 cross-checks at greater depth and k-induction.
 # --planted runs only the planted-bug test: a copy of the master with one line
 # changed must FAIL with a counterexample trace.
@@ -25,11 +25,11 @@ for a in "$@"; do
     --all) MODE=all ;;
     --planted) PLANTED=1 ;;
     -h|--help) sed -n 2,15p "$0"; exit 0 ;;
-    pci_master|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
+    pci_master|pci_target|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
     *) echo "formal.sh: unknown argument '$a'" >&2; exit 2 ;;
   esac
 done
-[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter pci_parity pci_config)
+[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master pci_target elem_arbiter pci_parity pci_config)
 
 missing=()
 for t in yosys yosys-smtbmc yosys-abc z3 timeout; do
@@ -219,6 +219,23 @@ planted() {
       echo "    planted bug '$p': NOT caught"; ok=1
     fi
   done
+  # (c) the target: TRDY# not held through a master wait state (the hold
+  # term dropped), which group 1 of the target must catch.
+  sed 's/trdy_q <= present || (s_data_q \&\& !first_q \&\& trdy_q \&\& irdy_n_i \&\& !frame_n_i);/trdy_q <= present;/' \
+    "$RTL/pci/rbcvr_pci_target.v" >"$W/planted/trdy.v"
+  if cmp -s "$RTL/pci/rbcvr_pci_target.v" "$W/planted/trdy.v"; then
+    echo "formal.sh: planted bug 'trdy' did not apply (the target's text changed?)"; ok=1
+  elif build planted_trdy rbcvr_pci_target_props "FORMAL_GROUP=1" "$W/planted/trdy.v $RTL/pci/rbcvr_pci_target_early.v \
+      $RTL/pci/rbcvr_pci_target_late.v $RTL/pci/rbcvr_pci_target_sel.v $RTL/formal/rbcvr_pci_target_props.v"; then
+    local r; prove pci_target "PLANTED trdy: 1 handshake" planted_trdy 120; r=$?
+    if [ $r -eq 1 ] && [ -s "$OUT/planted_trdy.cex.vcd" ]; then
+      echo "    planted bug 'trdy': FAIL found as expected, trace $OUT/planted_trdy.cex.vcd"
+    else
+      echo "    planted bug 'trdy': NOT caught"; ok=1
+    fi
+  else
+    echo "formal.sh: yosys failed on planted_trdy"; ok=1
+  fi
   return $ok
 }
 
@@ -270,6 +287,25 @@ for u in "${UNITS[@]}"; do
            run bmc pci_master "all groups (cross-check)" master_all 30 1500
            induct pci_master "all groups" master_all 20 600; fi
     }
+    ;;
+  pci_target)
+    TSRC="$RTL/pci/rbcvr_pci_target.v $RTL/pci/rbcvr_pci_target_early.v $RTL/pci/rbcvr_pci_target_late.v"
+    TSRC="$TSRC $RTL/pci/rbcvr_pci_target_sel.v $RTL/formal/rbcvr_pci_target_props.v"
+    for g in "1:handshake held, DEVSEL#, tri-state, turnaround" "2:latency (first <= 16, later <= 8)" \
+             "3:data phases: strobes, addresses, byte enables"; do
+      id=${g%%:*}
+      if build "target_g$id" rbcvr_pci_target_props "FORMAL_GROUP=$id" $TSRC; then
+        run prove pci_target "$id ${g#*:}" "target_g$id" 120
+      else
+        line pci_target "$id ${g#*:}" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
+      fi
+    done
+    for c in "1:burst write, byte enables change" "2:a Retry" "3:result burst after a master wait" \
+             "4:disconnect without data"; do
+      id=${c%%:*}
+      build "target_cover$id" rbcvr_pci_target_props "FORMAL_COVER=$id" $TSRC && \
+        run cover pci_target "${c#*:}" "target_cover$id" 30
+    done
     ;;
   elem_arbiter)
     ASRC="$RTL/top/rbcvr_elem_arbiter.v $RTL/formal/rbcvr_elem_arbiter_props.v"

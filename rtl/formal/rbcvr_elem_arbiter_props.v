@@ -105,11 +105,11 @@ module rbcvr_elem_arbiter_props #(
 `include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past_q) begin
-      `RBCVR_COVER(1, both_q && req_ready_o[1])                      // VU0 then VU1 under contention
-      `RBCVR_COVER(2, wait1 == WaitMax - 8'd1 && req_ready_o[1])  // the longest wait, reached
+      `RBCVR_FCOVER(1, both_q && req_ready_o[1])                      // VU0 then VU1 under contention
+      `RBCVR_FCOVER(2, wait1 == WaitMax - 8'd1 && req_ready_o[1])  // the longest wait, reached
     end
   end
-`undef RBCVR_COVER
+`undef RBCVR_FCOVER
 `endif
 endmodule
 /* verilator lint_on SYNCASYNCNET */

@@ -5,8 +5,8 @@
 `ifndef RBCVR_FORMAL_VH
 `define RBCVR_FORMAL_VH
 `ifdef FORMAL_COVER
-`define RBCVR_COVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
+`define RBCVR_FCOVER(n, c) if (`FORMAL_COVER == n) assert(!(c));
 `else
-`define RBCVR_COVER(n, c) cover(c);
+`define RBCVR_FCOVER(n, c) cover(c);
 `endif
 `endif

@@ -102,10 +102,10 @@ module rbcvr_pci_config_props (
 `include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past_q) begin
-      `RBCVR_COVER(1, rd_num_i == 6'd4 && p_size)     // BAR0 sized
+      `RBCVR_FCOVER(1, rd_num_i == 6'd4 && p_size)     // BAR0 sized
     end
   end
-`undef RBCVR_COVER
+`undef RBCVR_FCOVER
 `endif
 endmodule
 /* verilator lint_on SYNCASYNCNET */

@@ -374,20 +374,20 @@ module rbcvr_pci_master_props #(
 `include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past_q) begin
-      `RBCVR_COVER(1, fill_done_o)                        // a whole fill
-      `RBCVR_COVER(2, fill_done_o && c_retry)             // a Retry, resumed, the fill done
-      `RBCVR_COVER(3, ap && c_retry && w_cnt != 3'd0)     // resumed mid-line after a Retry
-      `RBCVR_COVER(4, fill_done_o && c_disc)              // a disconnect, resumed, done
-      `RBCVR_COVER(5, fill_err_o && c_mab)                // a master abort
-      `RBCVR_COVER(6, fill_err_o && c_tab)                // a target abort
-      `RBCVR_COVER(7, fill_done_o && c_split)             // a latency-timer end, resumed, done
-      `RBCVR_COVER(8, ap && $past(req_n_o))               // a start while parked (no REQ#)
+      `RBCVR_FCOVER(1, fill_done_o)                        // a whole fill
+      `RBCVR_FCOVER(2, fill_done_o && c_retry)             // a Retry, resumed, the fill done
+      `RBCVR_FCOVER(3, ap && c_retry && w_cnt != 3'd0)     // resumed mid-line after a Retry
+      `RBCVR_FCOVER(4, fill_done_o && c_disc)              // a disconnect, resumed, done
+      `RBCVR_FCOVER(5, fill_err_o && c_mab)                // a master abort
+      `RBCVR_FCOVER(6, fill_err_o && c_tab)                // a target abort
+      `RBCVR_FCOVER(7, fill_done_o && c_split)             // a latency-timer end, resumed, done
+      `RBCVR_FCOVER(8, ap && $past(req_n_o))               // a start while parked (no REQ#)
 `ifdef MASTER_LIVE
-      `RBCVR_COVER(9, fill_end && fw_q == BOUND)          // the liveness bound is reached (it is exact)
+      `RBCVR_FCOVER(9, fill_end && fw_q == BOUND)          // the liveness bound is reached (it is exact)
 `endif
     end
   end
-`undef RBCVR_COVER
+`undef RBCVR_FCOVER
 `endif
 endmodule
 /* verilator lint_on SYNCASYNCNET */

@@ -85,10 +85,10 @@ module rbcvr_pci_parity_props (
 `include "rbcvr_formal.vh"
   always @(posedge clk) begin
     if (past2_q) begin
-      `RBCVR_COVER(1, !perr_n_o && perr_master_o)   // PERR# for a fill word
+      `RBCVR_FCOVER(1, !perr_n_o && perr_master_o)   // PERR# for a fill word
     end
   end
-`undef RBCVR_COVER
+`undef RBCVR_FCOVER
 `endif
 endmodule
 /* verilator lint_on SYNCASYNCNET */

@@ -23,6 +23,7 @@
 #include "Vrbcvr_cache_ctrl_hum.h"
 #include "host_sw/formats/vector_files.hpp"
 #include "host_sw/perf/cache_model.hpp"
+#include "sim/rtl/coverage_dump.hpp"
 #include "sim/rtl/rtl_system.hpp"
 #include "tables/weight_table.hpp"
 #include "tests/rtl/card_configs.hpp"
@@ -70,6 +71,9 @@ class CacheBench {
   }
   ~CacheBench() {
     m_->final();
+#if defined(RBCVR_COVERAGE_DUMP)
+    rbcvr::sim::coverage_dump(*ctx_, "cache");  // the coverage build only
+#endif
     m_.reset();
     if (Verilated::threadContextp() == ctx_.get()) Verilated::threadContextp(nullptr);
   }

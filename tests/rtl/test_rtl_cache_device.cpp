@@ -40,6 +40,7 @@
 #include "Vrbcvr_cache_device_short.h"
 #include "hls/vu.hpp"
 #include "host_sw/perf/cache_model.hpp"
+#include "sim/rtl/coverage_dump.hpp"
 
 using namespace rbcvr;
 
@@ -130,6 +131,9 @@ class DeviceBench {
   }
   ~DeviceBench() {
     m_->final();
+#if defined(RBCVR_COVERAGE_DUMP)
+    rbcvr::sim::coverage_dump(*ctx_, "cache_device");  // the coverage build only
+#endif
     m_.reset();
     if (Verilated::threadContextp() == ctx_.get()) Verilated::threadContextp(nullptr);
   }
