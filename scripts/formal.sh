@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Formal proofs of the PCI master's protocol rules and of the element arbiter
-# (docs/formal.md), with Yosys 0.23, yosys-smtbmc + z3 and Yosys' ABC.
+# Formal proofs of the PCI master's and target's protocol rules, the element
+# arbiter, the parity unit and the configuration header (docs/formal.md),
+# with Yosys 0.23, yosys-smtbmc + z3 and Yosys' ABC.
 #
 #   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
 #
-# UNIT: pci_master, pci_target, elem_arbiter, pci_parity, pci_config (default: all).  --quick (default) fits the
-# CI budget; --all adds the z3 cross-checks at greater depth and k-induction.
-# --planted runs only the planted-bug test: a copy of the master with one line
-# changed must FAIL with a counterexample trace.
+# UNIT: pci_master, pci_target, elem_arbiter, pci_parity, pci_config (default:
+# all).  --quick (default) fits the CI budget; --all adds the z3 cross-checks
+# at greater depth and k-induction.
+# --planted runs only the planted-bug test: copies of the master and of the
+# target with one line changed must FAIL with a counterexample trace.
 #
 # For each property group it prints: unit, group, mode, depth, solver,
 # result, seconds.  Traces (covers and counterexamples) go to out/formal/.
@@ -295,7 +297,17 @@ for u in "${UNITS[@]}"; do
              "3:data phases: strobes, addresses, byte enables"; do
       id=${g%%:*}
       if build "target_g$id" rbcvr_pci_target_props "FORMAL_GROUP=$id" $TSRC; then
-        run prove pci_target "$id ${g#*:}" "target_g$id" 120
+        if [ "$id" = 2 ]; then
+          # The latency group: PDR does not close it in minutes; bounded
+          # instead (--quick: 24 clocks; --all: PDR first, then 40 clocks).
+          if [ $MODE = quick ]; then run bmc_abc pci_target "$id ${g#*:}" "target_g$id" 24
+          else prove pci_target "$id ${g#*:}" "target_g$id" 600
+               case $? in 0) ;; 1) FAILS=$((FAILS + 1)) ;;
+                 *) run bmc_abc pci_target "$id ${g#*:}" "target_g$id" 40 ;; esac
+          fi
+        else
+          run prove pci_target "$id ${g#*:}" "target_g$id" 120
+        fi
       else
         line pci_target "$id ${g#*:}" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
       fi

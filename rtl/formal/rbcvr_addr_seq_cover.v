@@ -1,4 +1,6 @@
-// Functional cover points of rbcvr_addr_seq: every skip code (0 to 7) of an empty element taken, and a request held by the controller (req_valid without req_ready).
+// Functional cover points of rbcvr_addr_seq: every skip code (0 to 7) of an
+// empty element taken, and a request held by the controller (req_valid without
+// req_ready).
 // Simulation only: bound into every rbcvr_addr_seq by rbcvr_cover_binds.v in the
 // coverage build (RBCVR_COVER), ports connected by name (.*) to the unit's
 // own signals; see rbcvr_pci_target_cover.v.

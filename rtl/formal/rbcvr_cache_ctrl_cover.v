@@ -1,4 +1,6 @@
-// Functional cover points of rbcvr_cache_ctrl: the k+1 card's cache controller: hits and misses of each VU, a hit on the block being filled, a miss waiting behind a fill, a fill's error.
+// Functional cover points of rbcvr_cache_ctrl: the k+1 card's cache
+// controller: hits and misses of each VU, a hit on the block being filled, a
+// miss waiting behind a fill, a fill's error.
 // Simulation only: bound into every rbcvr_cache_ctrl by rbcvr_cover_binds.v in the
 // coverage build (RBCVR_COVER), ports connected by name (.*) to the unit's
 // own signals; see rbcvr_pci_target_cover.v.

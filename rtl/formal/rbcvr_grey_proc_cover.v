@@ -1,4 +1,6 @@
-// Functional cover points of rbcvr_grey_proc: every raypoint class of the paper's VU at its retire (empty, discarded, below the threshold, full opaque, full translucent).
+// Functional cover points of rbcvr_grey_proc: every raypoint class of the
+// paper's VU at its retire (empty, discarded, below the threshold, full
+// opaque, full translucent).
 // Simulation only: bound into every rbcvr_grey_proc by rbcvr_cover_binds.v in the
 // coverage build (RBCVR_COVER), ports connected by name (.*) to the unit's
 // own signals; see rbcvr_pci_target_cover.v.

@@ -27,14 +27,12 @@ module rbcvr_pci_target_cover (
 `ifdef RBCVR_COVER
   // A word has moved in this transaction (Retry versus a disconnect
   // without data), and the previous clock's phase completed with FRAME#
-  // asserted (byte enables at a data-phase boundary).
+  // asserted (a burst).
   reg data_seen_q = 1'b0;
   reg burst_q = 1'b0;
-  reg [3:0] be_q = 4'h0;
   always @(posedge clk_i) begin
     data_seen_q <= s_data_q && !s_turn_q && (data_seen_q || xfer);
     burst_q <= xfer && !frame_n_i;
-    if (xfer) be_q <= cbe_i;
   end
   wire irdy = !irdy_n_i;
   wire final_phase = s_data_q && frame_n_i && irdy;
@@ -56,9 +54,9 @@ module rbcvr_pci_target_cover (
   // ready) and the master's (IRDY# deasserted in a data phase).
   c_target_wait:  cover property (@(posedge clk_i) s_data_q && devsel_q && irdy && !trdy_q && !stop_q);
   c_master_wait:  cover property (@(posedge clk_i) s_data_q && devsel_q && !first_q && irdy_n_i && !frame_n_i);
-  // Byte enables: a partial write, and byte enables that change between two
-  // phases of one burst.
+  // Byte enables: a partial write. (Byte enables that change between two
+  // phases of one burst are no cover point here: the host model never does
+  // it; the target's proof, group 3, covers and proves it.)
   c_partial_write: cover property (@(posedge clk_i) xfer && write_q && cbe_i != 4'h0);
-  c_be_change:    cover property (@(posedge clk_i) xfer && burst_q && cbe_i != be_q);
 `endif
 endmodule

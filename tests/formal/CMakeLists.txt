@@ -20,3 +20,16 @@ add_test(NAME formal_planted
   COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
           ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --planted)
 set_tests_properties(formal_planted PROPERTIES LABELS formal TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# RTL coverage (scripts/coverage.sh --quick, docs/formal.md "Coverage"): only
+# in the coverage build (-DRBCVR_COVERAGE=ON, which scripts/coverage.sh
+# configures as build-cov), where the RTL suites are verilated with coverage;
+# it fails if a functional cover point of rtl/formal/*_cover.v has no hit.
+# ctest --test-dir build-cov -L coverage (about a minute once built).
+if(RBCVR_COVERAGE)
+  add_test(NAME coverage_quick
+    COMMAND ${CMAKE_COMMAND} -E env RBCVR_COVERAGE_BUILD=${CMAKE_BINARY_DIR}
+            RBCVR_COVERAGE_OUT=${CMAKE_CURRENT_BINARY_DIR}/coverage
+            ${RBCVR_FORMAL_BASH} ${PROJECT_SOURCE_DIR}/scripts/coverage.sh --quick --no-build)
+  set_tests_properties(coverage_quick PROPERTIES LABELS coverage TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
