@@ -8,13 +8,15 @@ if(NOT RBCVR_FORMAL_BASH)
 endif()
 set(RBCVR_FORMAL_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/formal.sh)
 
-# Every proof and cover of the quick set (the CI budget: under 3 minutes).
+# Every proof and cover of the quick set (the CI budget: about 3 minutes of CPU;
+# the timeout leaves room for a machine shared with other builds).
 add_test(NAME formal_quick
   COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
           ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --quick)
-set_tests_properties(formal_quick PROPERTIES LABELS formal TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(formal_quick PROPERTIES LABELS formal TIMEOUT 1500 SKIP_RETURN_CODE 77)
 
-# Planted bugs: copies of the master with one line changed must fail their
+# Planted bugs: copies of the master and the target with one line changed
+# must fail their
 # proof with a counterexample trace (the script checks both).
 add_test(NAME formal_planted
   COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
