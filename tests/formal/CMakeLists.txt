@@ -16,8 +16,7 @@ add_test(NAME formal_quick
 set_tests_properties(formal_quick PROPERTIES LABELS formal TIMEOUT 1500 SKIP_RETURN_CODE 77)
 
 # Planted bugs: copies of the master and the target with one line changed
-# must fail their
-# proof with a counterexample trace (the script checks both).
+# must fail their proof with a counterexample trace (the script checks both).
 add_test(NAME formal_planted
   COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
           ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --planted)
