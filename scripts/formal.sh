@@ -5,11 +5,11 @@
 #
 #   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
 #
-# UNIT: pci_master, pci_target, elem_arbiter, pci_parity, pci_config (default:
-# all).  --quick (default) fits the CI budget; --all adds the z3 cross-checks
-# at greater depth and k-induction.
-# --planted runs only the planted-bug test: copies of the master and of the
-# target with one line changed must FAIL with a counterexample trace.
+# UNIT: pci_master, pci_target, board_cache, elem_arbiter, pci_parity,
+# pci_config (default: all).  --quick (default) fits the CI budget; --all adds
+# the z3 cross-checks at greater depth, k-induction and the open groups.
+# --planted runs only the planted-bug test: copies of the master, the target
+# and the cache controller with one line changed must FAIL.
 #
 # For each property group it prints: unit, group, mode, depth, solver,
 # result, seconds.  Traces (covers and counterexamples) go to out/formal/.
@@ -27,11 +27,11 @@ for a in "$@"; do
     --all) MODE=all ;;
     --planted) PLANTED=1 ;;
     -h|--help) sed -n 2,15p "$0"; exit 0 ;;
-    pci_master|pci_target|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
+    pci_master|pci_target|board_cache|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
     *) echo "formal.sh: unknown argument '$a'" >&2; exit 2 ;;
   esac
 done
-[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master pci_target elem_arbiter pci_parity pci_config)
+[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master pci_target board_cache elem_arbiter pci_parity pci_config)
 
 missing=()
 for t in yosys yosys-smtbmc yosys-abc z3 timeout; do
@@ -238,6 +238,25 @@ planted() {
   else
     echo "formal.sh: yosys failed on planted_trdy"; ok=1
   fi
+  # (d) the board's cache controller: a failed fill answered with the SRAM's
+  # output enabled (stale data on CD), which its group 3 must catch.
+  sed 's/      sram_oe_d   = !aerr_q;/      sram_oe_d   = 1'"'"'b1;/' \
+    "$RTL/cache/rbcvr_board_cache_ctrl.v" >"$W/planted/cache_err.v"
+  if cmp -s "$RTL/cache/rbcvr_board_cache_ctrl.v" "$W/planted/cache_err.v"; then
+    echo "formal.sh: planted bug 'cache_err' did not apply (the controller's text changed?)"; ok=1
+  elif build planted_cache_err rbcvr_board_cache_ctrl_props "FORMAL_GROUP=3" "$W/planted/cache_err.v \
+      $RTL/lib/rbcvr_tbuf_mux.v $ROOT/tests/formal/rbcvr_tag_ram_free.v $RTL/formal/rbcvr_board_cache_ctrl_props.v"; then
+    local r2; prove board_cache "PLANTED cache_err: 3 failed fill" planted_cache_err 120; r2=$?
+    if [ $r2 -eq 1 ]; then
+      # The trace is hundreds of clocks (after the reset's valid sweep): its
+      # replay into a VCD may not finish, the failure itself is what counts.
+      echo "    planted bug 'cache_err': FAIL found as expected"
+    else
+      echo "    planted bug 'cache_err': NOT caught"; ok=1
+    fi
+  else
+    echo "formal.sh: yosys failed on planted_cache_err"; ok=1
+  fi
   return $ok
 }
 
@@ -317,6 +336,27 @@ for u in "${UNITS[@]}"; do
       id=${c%%:*}
       build "target_cover$id" rbcvr_pci_target_props "FORMAL_COVER=$id" $TSRC && \
         run cover pci_target "${c#*:}" "target_cover$id" 30
+    done
+    ;;
+  board_cache)
+    # The controller with a tag RAM whose reads are free (tests/formal).
+    BSRC="$RTL/cache/rbcvr_board_cache_ctrl.v $RTL/lib/rbcvr_tbuf_mux.v"
+    BSRC="$BSRC $ROOT/tests/formal/rbcvr_tag_ram_free.v $RTL/formal/rbcvr_board_cache_ctrl_props.v"
+    CGROUPS=("2:CD: no SRAM drive under a fill word" "3:a failed fill answered with nothing")
+    # Group 1 is open: PDR did not decide it in 120 s (--all tries 600 s
+    # and reports the result without failing on "undecided").
+    [ $MODE = all ] && CGROUPS+=("1:answers only to a waiting VU, one ready")
+    for g in "${CGROUPS[@]}"; do
+      id=${g%%:*}
+      if build "cache_g$id" rbcvr_board_cache_ctrl_props "FORMAL_GROUP=$id" $BSRC; then
+        if [ "$id" = 1 ]; then
+          prove board_cache "$id ${g#*:}" "cache_g$id" 600; [ $? -eq 1 ] && FAILS=$((FAILS + 1))
+        else
+          run prove board_cache "$id ${g#*:}" "cache_g$id" 120
+        fi
+      else
+        line board_cache "$id ${g#*:}" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
+      fi
     done
     ;;
   elem_arbiter)

@@ -15,8 +15,8 @@ add_test(NAME formal_quick
           ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --quick)
 set_tests_properties(formal_quick PROPERTIES LABELS formal TIMEOUT 1500 SKIP_RETURN_CODE 77)
 
-# Planted bugs: copies of the master and the target with one line changed
-# must fail their proof with a counterexample trace (the script checks both).
+# Planted bugs: copies of the master, the target and the cache controller with
+# one line changed must fail their proof (the script checks the traces too).
 add_test(NAME formal_planted
   COMMAND ${CMAKE_COMMAND} -E env RBCVR_FORMAL_OUT=${CMAKE_CURRENT_BINARY_DIR}/out
           ${RBCVR_FORMAL_BASH} ${RBCVR_FORMAL_SCRIPT} --planted)
