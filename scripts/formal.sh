@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Formal proofs of the PCI master's protocol rules and of the element arbiter
-# (docs/formal.md), with Yosys 0.23, yosys-smtbmc + z3 and Yosys' ABC.
+# Formal proofs of the PCI master's and target's protocol rules, the element
+# arbiter, the parity unit and the configuration header (docs/formal.md),
+# with Yosys 0.23, yosys-smtbmc + z3 and Yosys' ABC.
 #
 #   scripts/formal.sh [--quick|--all] [--planted] [UNIT...]
 #
-# UNIT: pci_master, elem_arbiter, pci_parity, pci_config (default: all).  --quick (default) fits the
-# CI budget; --all adds the z3 cross-checks at greater depth and k-induction.
-# --planted runs only the planted-bug test: a copy of the master with one line
-# changed must FAIL with a counterexample trace.
+# UNIT: pci_master, pci_target, board_cache, elem_arbiter, pci_parity,
+# pci_config (default: all).  --quick (default) fits the CI budget; --all adds
+# the z3 cross-checks at greater depth, k-induction and the open groups.
+# --planted runs only the planted-bug test: copies of the master, the target
+# and the cache controller with one line changed must FAIL.
 #
 # For each property group it prints: unit, group, mode, depth, solver,
 # result, seconds.  Traces (covers and counterexamples) go to out/formal/.
@@ -25,11 +27,11 @@ for a in "$@"; do
     --all) MODE=all ;;
     --planted) PLANTED=1 ;;
     -h|--help) sed -n 2,15p "$0"; exit 0 ;;
-    pci_master|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
+    pci_master|pci_target|board_cache|elem_arbiter|pci_parity|pci_config) UNITS+=("$a") ;;
     *) echo "formal.sh: unknown argument '$a'" >&2; exit 2 ;;
   esac
 done
-[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master elem_arbiter pci_parity pci_config)
+[ ${#UNITS[@]} -eq 0 ] && UNITS=(pci_master pci_target board_cache elem_arbiter pci_parity pci_config)
 
 missing=()
 for t in yosys yosys-smtbmc yosys-abc z3 timeout; do
@@ -219,6 +221,42 @@ planted() {
       echo "    planted bug '$p': NOT caught"; ok=1
     fi
   done
+  # (c) the target: TRDY# not held through a master wait state (the hold
+  # term dropped), which group 1 of the target must catch.
+  sed 's/trdy_q <= present || (s_data_q \&\& !first_q \&\& trdy_q \&\& irdy_n_i \&\& !frame_n_i);/trdy_q <= present;/' \
+    "$RTL/pci/rbcvr_pci_target.v" >"$W/planted/trdy.v"
+  if cmp -s "$RTL/pci/rbcvr_pci_target.v" "$W/planted/trdy.v"; then
+    echo "formal.sh: planted bug 'trdy' did not apply (the target's text changed?)"; ok=1
+  elif build planted_trdy rbcvr_pci_target_props "FORMAL_GROUP=1" "$W/planted/trdy.v $RTL/pci/rbcvr_pci_target_early.v \
+      $RTL/pci/rbcvr_pci_target_late.v $RTL/pci/rbcvr_pci_target_sel.v $RTL/formal/rbcvr_pci_target_props.v"; then
+    local r; prove pci_target "PLANTED trdy: 1 handshake" planted_trdy 120; r=$?
+    if [ $r -eq 1 ] && [ -s "$OUT/planted_trdy.cex.vcd" ]; then
+      echo "    planted bug 'trdy': FAIL found as expected, trace $OUT/planted_trdy.cex.vcd"
+    else
+      echo "    planted bug 'trdy': NOT caught"; ok=1
+    fi
+  else
+    echo "formal.sh: yosys failed on planted_trdy"; ok=1
+  fi
+  # (d) the board's cache controller: a failed fill answered with the SRAM's
+  # output enabled (stale data on CD), which its group 3 must catch.
+  sed 's/      sram_oe_d   = !aerr_q;/      sram_oe_d   = 1'"'"'b1;/' \
+    "$RTL/cache/rbcvr_board_cache_ctrl.v" >"$W/planted/cache_err.v"
+  if cmp -s "$RTL/cache/rbcvr_board_cache_ctrl.v" "$W/planted/cache_err.v"; then
+    echo "formal.sh: planted bug 'cache_err' did not apply (the controller's text changed?)"; ok=1
+  elif build planted_cache_err rbcvr_board_cache_ctrl_props "FORMAL_GROUP=3" "$W/planted/cache_err.v \
+      $RTL/lib/rbcvr_tbuf_mux.v $ROOT/tests/formal/rbcvr_tag_ram_free.v $RTL/formal/rbcvr_board_cache_ctrl_props.v"; then
+    local r2; prove board_cache "PLANTED cache_err: 3 failed fill" planted_cache_err 120; r2=$?
+    if [ $r2 -eq 1 ]; then
+      # The trace is hundreds of clocks (after the reset's valid sweep): its
+      # replay into a VCD may not finish, the failure itself is what counts.
+      echo "    planted bug 'cache_err': FAIL found as expected"
+    else
+      echo "    planted bug 'cache_err': NOT caught"; ok=1
+    fi
+  else
+    echo "formal.sh: yosys failed on planted_cache_err"; ok=1
+  fi
   return $ok
 }
 
@@ -270,6 +308,56 @@ for u in "${UNITS[@]}"; do
            run bmc pci_master "all groups (cross-check)" master_all 30 1500
            induct pci_master "all groups" master_all 20 600; fi
     }
+    ;;
+  pci_target)
+    TSRC="$RTL/pci/rbcvr_pci_target.v $RTL/pci/rbcvr_pci_target_early.v $RTL/pci/rbcvr_pci_target_late.v"
+    TSRC="$TSRC $RTL/pci/rbcvr_pci_target_sel.v $RTL/formal/rbcvr_pci_target_props.v"
+    for g in "1:handshake held, DEVSEL#, tri-state, turnaround" "2:latency (first <= 16, later <= 8)" \
+             "3:data phases: strobes, addresses, byte enables"; do
+      id=${g%%:*}
+      if build "target_g$id" rbcvr_pci_target_props "FORMAL_GROUP=$id" $TSRC; then
+        if [ "$id" = 2 ]; then
+          # The latency group: PDR does not close it in minutes; bounded
+          # instead (--quick: 24 clocks; --all: PDR first, then 40 clocks).
+          if [ $MODE = quick ]; then run bmc_abc pci_target "$id ${g#*:}" "target_g$id" 24
+          else prove pci_target "$id ${g#*:}" "target_g$id" 600
+               case $? in 0) ;; 1) FAILS=$((FAILS + 1)) ;;
+                 *) run bmc_abc pci_target "$id ${g#*:}" "target_g$id" 40 ;; esac
+          fi
+        else
+          run prove pci_target "$id ${g#*:}" "target_g$id" 120
+        fi
+      else
+        line pci_target "$id ${g#*:}" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
+      fi
+    done
+    for c in "1:burst write, byte enables change" "2:a Retry" "3:result burst after a master wait" \
+             "4:disconnect without data"; do
+      id=${c%%:*}
+      build "target_cover$id" rbcvr_pci_target_props "FORMAL_COVER=$id" $TSRC && \
+        run cover pci_target "${c#*:}" "target_cover$id" 30
+    done
+    ;;
+  board_cache)
+    # The controller with a tag RAM whose reads are free (tests/formal).
+    BSRC="$RTL/cache/rbcvr_board_cache_ctrl.v $RTL/lib/rbcvr_tbuf_mux.v"
+    BSRC="$BSRC $ROOT/tests/formal/rbcvr_tag_ram_free.v $RTL/formal/rbcvr_board_cache_ctrl_props.v"
+    CGROUPS=("2:CD: no SRAM drive under a fill word" "3:a failed fill answered with nothing")
+    # Group 1 is open: PDR did not decide it in 120 s (--all tries 600 s
+    # and reports the result without failing on "undecided").
+    [ $MODE = all ] && CGROUPS+=("1:answers only to a waiting VU, one ready")
+    for g in "${CGROUPS[@]}"; do
+      id=${g%%:*}
+      if build "cache_g$id" rbcvr_board_cache_ctrl_props "FORMAL_GROUP=$id" $BSRC; then
+        if [ "$id" = 1 ]; then
+          prove board_cache "$id ${g#*:}" "cache_g$id" 600; [ $? -eq 1 ] && FAILS=$((FAILS + 1))
+        else
+          run prove board_cache "$id ${g#*:}" "cache_g$id" 120
+        fi
+      else
+        line board_cache "$id ${g#*:}" build - yosys "FAIL (yosys, see log)" -; FAILS=$((FAILS + 1))
+      fi
+    done
     ;;
   elem_arbiter)
     ASRC="$RTL/top/rbcvr_elem_arbiter.v $RTL/formal/rbcvr_elem_arbiter_props.v"

@@ -24,7 +24,20 @@ file(GLOB RBCVR_RTL_VU_SOURCES CONFIGURE_DEPENDS ${RBCVR_RTL_VU_DIR}/*.v)
 # the context's randReset(), so a test with randReset(2) starts every register
 # (and the un-reset SRAM) at random, and a missing reset shows up.
 set(RBCVR_VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-option(RBCVR_COVERAGE "Verilate every model with line, toggle and user coverage" OFF)
+# RBCVR_COVERAGE (scripts/coverage.sh): every model with line and user
+# coverage (the functional cover points of rtl/formal/rbcvr_*_cover.v, bound
+# into the units they watch by rtl/formal/rbcvr_cover_binds.v; neither is
+# seen by synthesis). Toggle coverage is left out: it multiplies the
+# generated code of the board models and says nothing the cover points and
+# line coverage do not. The harness writes each context's counts when it is
+# destroyed (coverage_dump.hpp).
+option(RBCVR_COVERAGE "Verilate every model with line and user coverage" OFF)
+file(GLOB RBCVR_COVER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/formal/rbcvr_*_cover.v)
+list(APPEND RBCVR_COVER_SOURCES ${PROJECT_SOURCE_DIR}/rtl/formal/rbcvr_cover_binds.v)
+if(RBCVR_COVERAGE)
+  target_compile_definitions(rbcvr_rtl PUBLIC RBCVR_COVERAGE_DUMP)
+endif()
+
 # The models that co-simulate whole frames (rbcvr_verilate(... FAST)) can be
 # compiled with a profile of their own eval (gcc's -fprofile-use), which
 # makes the board's co-simulation 12-18 % faster (docs/rtl.md, "Co-simulation
@@ -48,9 +61,9 @@ endif()
 # rbcvr_verilate(PREFIX name TOP module SOURCES ... [INCLUDE_DIRS ...]
 #                [ARGS ...] [TRACE] [FAST]): one Verilator model into rbcvr_rtl,
 # with the flags every model shares (RBCVR_VERILATOR_ARGS, the optimisation
-# levels, coverage when RBCVR_COVERAGE is on). ARGS are this model's own
-# parameters and defines; TRACE gives it an FST trace; FAST marks a model
-# that runs whole frames (RBCVR_VERILATED_PGO).
+# levels, coverage and the cover modules when RBCVR_COVERAGE is on). ARGS are
+# this model's own parameters and defines; TRACE gives it an FST trace; FAST
+# marks a model that runs whole frames (RBCVR_VERILATED_PGO).
 function(rbcvr_verilate)
   cmake_parse_arguments(V "TRACE;FAST" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;ARGS" ${ARGN})
   set(opt_fast -O2)
@@ -61,16 +74,19 @@ function(rbcvr_verilate)
   if(V_TRACE)
     list(APPEND extra TRACE_FST)
   endif()
+  set(cover_args)
+  set(cover_sources)
   if(RBCVR_COVERAGE)
-    list(APPEND extra COVERAGE)
+    set(cover_args --coverage-line --coverage-user +define+RBCVR_COVER)
+    set(cover_sources ${RBCVR_COVER_SOURCES})
   endif()
   verilate(rbcvr_rtl
-    SOURCES ${V_SOURCES}
+    SOURCES ${V_SOURCES} ${cover_sources}
     INCLUDE_DIRS ${V_INCLUDE_DIRS}
     TOP_MODULE ${V_TOP}
     PREFIX ${V_PREFIX}
     ${extra}
-    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS}
+    VERILATOR_ARGS ${RBCVR_VERILATOR_ARGS} ${V_ARGS} ${cover_args}
     OPT_FAST ${opt_fast}
     OPT_SLOW -O1
     OPT_GLOBAL -O2)
