@@ -28,15 +28,6 @@ struct SweepArgs {
   bool ref_offsets_4bit = false;
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // The grid in a fixed order, every value checked before any work.
 std::vector<SweepConfig> grid(const SweepArgs& a) {
   std::map<std::string, std::string> values = a.axes;
@@ -69,7 +60,7 @@ int run_sweep(const SweepArgs& a) {
   std::vector<SceneSpec> scenes;
   if (a.scenes.empty()) scenes = suite;
   else
-    for (const auto& n : split(a.scenes)) scenes.push_back(find_scene(suite, n));
+    for (const auto& n : split_list(a.scenes)) scenes.push_back(find_scene(suite, n));
   const std::vector<SweepConfig> configs = grid(a);
   std::set<std::string> done;
   for (const PointResult& p : read_points(a.out)) done.insert(p.key);

@@ -97,6 +97,15 @@ FrameControls controls_for(const SceneSpec& s, const SweepConfig& c) {
 
 }  // namespace
 
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 namespace {
 
 int to_int(const std::string& flag, const std::string& v) {
@@ -134,15 +143,6 @@ int ambient_percent(const std::string& v) {
   if (!(x >= 0 && x <= 1)) throw Error("--ambient " + v + " out of range 0..1");
   if (std::fabs(x * 100 - double(pct)) > 1e-6) throw Error("--ambient " + v + " is not a whole percent (0.01 steps)");
   return int(pct);
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 // An axis whose config field is `field` (int, double, bool or string) and whose

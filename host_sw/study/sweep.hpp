@@ -25,6 +25,9 @@
 
 namespace rbcvr {
 
+// "a,b,,c" -> {"a", "b", "c"}: a comma-separated list as the sweep's flags take it.
+std::vector<std::string> split_list(const std::string& s);
+
 // One scene of the suite: a source, how it is classified, a view and a mode.
 struct SceneSpec {
   std::string name;

@@ -341,7 +341,15 @@ ViewSummary write_view(const ViewSpec& s, const std::string& out_dir) {
     if (points.empty()) throw Error(s.results + ": no sweep points in it");
     json sweep = {{"source", s.results}, {"points", points}};
     if (!s.plan_scene.empty()) {
-      const Plan p = make_plan(parsed, s.plan_scene, s.target_psnr);
+      // The plan over the sweep's own picture: the rays a side its points of
+      // that scene were rendered at (the page shows a sweep, not a new one).
+      PlanFilter filter;
+      for (const PointResult& r : parsed)
+        if (r.scene.name == s.plan_scene) {
+          filter.size = r.config.size;
+          break;
+        }
+      const Plan p = make_plan(parsed, s.plan_scene, s.target_psnr, filter);
       if (p.considered == 0) throw Error("view: --plan " + s.plan_scene + ": no point of that scene in " + s.results);
       json plan = {{"scene", s.plan_scene},
                    {"target_psnr", s.target_psnr},
