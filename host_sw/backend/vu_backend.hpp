@@ -63,6 +63,17 @@ struct RunStats {
   // What else the model measures, by name, in the order it reports them (the
   // RTL card: bus clocks by kind, fill waits, VU idle clocks, bus faults).
   std::vector<std::pair<std::string, uint64_t>> counters;
+  // The stats of a clocked card model: every such back end reports these five.
+  static RunStats of_card(uint64_t clocks, uint64_t fetches, uint64_t hits, uint64_t misses, uint64_t bus_cycles) {
+    RunStats st;
+    st.clocked = true;
+    st.clocks = clocks;
+    st.fetches = fetches;
+    st.hits = hits;
+    st.misses = misses;
+    st.bus_cycles = bus_cycles;
+    return st;
+  }
   double ns() const { return double(clocks) * kPciClockNs; }
   double hit_ratio() const { return hits + misses ? double(hits) / double(hits + misses) : 0.0; }
   uint64_t counter(const std::string& name) const {  // 0 when the model has no such counter

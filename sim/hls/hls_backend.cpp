@@ -51,14 +51,7 @@ class HlsSystemBackend : public VuBackend {
     }
     const sim::SystemStats s = sim::run_system(*setup.image, setup.weights, setup.frame, rays, *cache_, cfg_, &results);
     if (s.errors) throw Error("hls-system: a unit raised its error flag");
-    RunStats st;
-    st.clocked = true;
-    st.clocks = s.clocks;
-    st.fetches = s.fetches;
-    st.hits = s.hits;
-    st.misses = s.misses;
-    st.bus_cycles = s.bus_clocks;
-    return st;
+    return RunStats::of_card(s.clocks, s.fetches, s.hits, s.misses, s.bus_clocks);
   }
 
  private:

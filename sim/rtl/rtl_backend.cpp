@@ -57,13 +57,7 @@ class RtlSystemBackend : public VuBackend {
     }
     // The frame over time: one file a frame (the last frame's stays).
     if (!timeline_path_.empty()) write_file_atomic(timeline_path_, sim::timeline_json(s.timeline));
-    RunStats st;
-    st.clocked = true;
-    st.clocks = s.clocks;
-    st.fetches = s.fetches;
-    st.hits = s.hits;
-    st.misses = s.misses;
-    st.bus_cycles = s.bus.busy();
+    RunStats st = RunStats::of_card(s.clocks, s.fetches, s.hits, s.misses, s.bus.busy());
     st.raypoints = s.raypoints;
     st.counters = {{"bus_fills", s.bus.fills},
                    {"bus_ray_writes", s.bus.ray_writes},
