@@ -39,11 +39,12 @@ def num(v):
     return int(v, 0) if isinstance(v, str) else int(v)
 
 
-def hex_or_dec(v, bits):
+def literals(v, bits):
+    """The Verilog and the C++ literal of a spec value, hex if the spec wrote it so."""
     value = num(v)
     if isinstance(v, str) and v.lower().startswith("0x"):
-        return value, f"{bits}'h{value:0{(bits + 3) // 4}X}", f"0x{value:0{(bits + 3) // 4}X}"
-    return value, f"{bits}'d{value}", str(value)
+        return f"{bits}'h{value:0{(bits + 3) // 4}X}", f"0x{value:0{(bits + 3) // 4}X}"
+    return f"{bits}'d{value}", str(value)
 
 
 class Spec:
@@ -196,7 +197,7 @@ def card_defs_verilog(s):
            "// The card's configuration values as macros, for parameter defaults (a",
            "// parameter list cannot see rbcvr_card_pkg.vh's localparams). Guarded.",
            "`ifndef RBCVR_CARD_DEFS_VH", "`define RBCVR_CARD_DEFS_VH"]
-    for _, n, _, vlit, _, _, _ in card_items(s):
+    for n, vlit, _, _, _ in card_items(s):
         out.append(f"`define RBCVR_CARD_{snake_upper(n)} {vlit}")
     out += ["`endif", ""]
     return "\n".join(out)
@@ -204,12 +205,11 @@ def card_defs_verilog(s):
 
 # ---------------------------------------------------------------- card
 def card_items(s):
-    """(kind, name, value, verilog literal, c++ literal, bits, doc) of the card map."""
-    c = s.card
+    """(name, verilog literal, c++ literal, bits, doc) of each configuration value."""
     items = []
-    for e in c["config"]:
-        value, vlit, clit = hex_or_dec(e["value"], int(e["bits"]))
-        items.append(("config", e["name"], value, vlit, clit, int(e["bits"]), e.get("doc", "")))
+    for e in s.card["config"]:
+        vlit, clit = literals(e["value"], int(e["bits"]))
+        items.append((e["name"], vlit, clit, int(e["bits"]), e.get("doc", "")))
     return items
 
 
@@ -219,7 +219,7 @@ def card_cpp(s):
            "// The card's configuration values and BAR0 map as the host sees them (docs/rtl_pci.md);",
            "// sim/pci/pci_card_map.hpp builds its helpers on these.",
            "#pragma once", "#include <cstdint>", "", "namespace rbcvr::pci::card {", ""]
-    for _, n, _, _, clit, bits, d in card_items(s):
+    for n, _, clit, bits, d in card_items(s):
         t = "uint16_t" if bits <= 16 else "uint32_t"
         cname = {"ClassCode": "kClassCode", "IdWord": "kIdWord"}.get(n, "k" + n)
         out.append(f"inline constexpr {t} {cname} = {clit};{comment(d, '//')}")
@@ -257,7 +257,7 @@ def card_verilog(s):
            "// sim/pci/pci_card_regmap.hpp, with the VU registers the card writes itself",
            "// (hls/vu_regmap.hpp). Included inside a module body; no guard (see rbcvr_vu_pkg.vh).",
            "/* verilator lint_off UNUSEDPARAM */"]
-    for _, n, _, vlit, _, bits, d in card_items(s):
+    for n, vlit, _, bits, d in card_items(s):
         out.append(f"localparam [{bits - 1}:0] Card{n} = {vlit};{comment(d, '//')}")
     out.append(f"localparam integer CardRegionBits = {rb};")
     out.append(f"localparam integer CardWordBits = {ww};  // word offset inside a region")
